@@ -25,6 +25,7 @@ cit_add_test(test_kernels)
 cit_add_test(test_generators)
 cit_add_test(test_compatible)
 cit_add_test(test_demo_pairs)
+cit_add_test(test_overlay)
 
 # Command-line tests of cit_map (examples/): exit codes, messages and report.json. The examples
 # directory is added after this one, so the guard is the option, not if(TARGET cit_map);

@@ -8,10 +8,14 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Initialization_statistics.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
 
 #include <array>
 #include <chrono>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -29,6 +33,10 @@ struct Initialization_options
   /// an inserted vertex whose largest barycentric coordinate on its input face is at least
   /// `1 - snap_threshold` may be merged with the original vertex of that corner
   double snap_threshold = 0.005;
+  /// barycentric weights of the images below this value are set to zero, so that an image
+  /// within rounding of an input edge or vertex lies exactly on it (the traces of the edges
+  /// around such a vertex could otherwise disagree on which side of the input edge it is)
+  double zero_weight = 1e-12;
   /// relative area margin of every flip (see `Signpost_tolerances`)
   double flip_min_relative_area = 1e-6;
 };
@@ -101,6 +109,8 @@ public:
     , m_input_error(o.m_input_error)
     , m_message(o.m_message) {
     repoint();
+    std::lock_guard<std::mutex> lock(o.m_overlay_mutex);
+    m_overlay = o.m_overlay;
   }
   /// copies the whole state
   Compatible_intrinsic_triangulation_3& operator=(const Compatible_intrinsic_triangulation_3& o) {
@@ -110,6 +120,10 @@ public:
     m_input_error = o.m_input_error;
     m_message = o.m_message;
     repoint();
+    if(this != &o) {
+      std::scoped_lock lock(m_overlay_mutex, o.m_overlay_mutex);
+      m_overlay = o.m_overlay;
+    }
     return *this;
   }
 
@@ -131,6 +145,7 @@ public:
                         const Initialization_options& options = Initialization_options()) {
     typedef std::chrono::steady_clock Clock;
     const auto t_start = Clock::now();
+    invalidate_overlay();
     if(error_code() != OK) {
       m_message = get_error_message(error_code());
       return error_code();
@@ -158,8 +173,11 @@ public:
     for(int s = 0; s < 2; ++s) {
       images[s].resize(c.n[s]);
       for(int i = 0; i < c.n[s]; ++i) {
-        const Face_location loc =
+        Face_location loc =
             s == 0 ? get(a_to_b, m_sp[0].input_vertex(i)) : get(b_to_a, m_sp[1].input_vertex(i));
+        for(auto& w : loc.second)
+          if(w < options.zero_weight)
+            w = 0;
         images[s][i] = m_sp[1 - s].to_surface_point(loc);
       }
     }
@@ -419,13 +437,173 @@ public:
     return int(std::count(m_core.moved[side].begin(), m_core.moved[side].end(), 1));
   }
 
+  /// \name The map between the two surfaces
+  /// The map sends each intrinsic triangle of A linearly onto its partner on B. Its common
+  /// refinement with both input meshes (the overlay, paper Sec. 5) is computed on the first
+  /// call of one of these functions or of `extract_overlay_mesh()`, and kept until the CIT
+  /// changes. Calls from several threads are safe.
+  /// @{
+
+  /// builds the overlay if needed and returns `OK`, `ERROR_NOT_COMPATIBLE` if no CIT was built,
+  /// or `ERROR_OVERLAY_FAILED` (then `overlay_message()` says why)
+  Error_code overlay_status() const { return overlay().error; }
+  /// returns why the overlay failed (empty if it did not)
+  const std::string& overlay_message() const { return overlay().message; }
+  /// returns the time spent building the overlay, in seconds (0 if it was not built yet)
+  double overlay_seconds() const {
+    std::lock_guard<std::mutex> lock(m_overlay_mutex);
+    return m_overlay ? m_overlay->seconds : 0.;
+  }
+
+  /// returns the image on B of a point `p` of A (a `Face_location` on A), or nothing if
+  /// `overlay_status()` is not `OK`. The result is exact at the overlay vertices and linear
+  /// inside each overlay polygon (on a fan of triangles from its first corner), so `map_to_a()`
+  /// inverts it up to rounding.
+  std::optional<Face_location> map_to_b(const Face_location& p) const { return map_point(0, p); }
+  /// returns the image on A of a point `p` of B; see `map_to_b()`
+  std::optional<Face_location> map_to_a(const Face_location& p) const { return map_point(1, p); }
+
+  /// writes to `out` the image of input edge `e` of side `side` on the other input mesh: the
+  /// `Face_location`s of the overlay vertices along it, from the image of its source to that of
+  /// its target (consecutive points lie in a common face of the other mesh). The edge is the
+  /// `e`-th of `edges()` of the input mesh of `side`. Returns `overlay_status()`.
+  template <class OutputIterator>
+  Error_code edge_image(int side, Index e, OutputIterator out) const {
+    const Overlay_cache& o = overlay();
+    if(o.error != OK)
+      return o.error;
+    const internal::Overlay_data& d = o.data;
+    CGAL_precondition(e >= 0 && e + 1 < int(d.edge_image_offsets[side].size()));
+    for(int k = d.edge_image_offsets[side][e]; k < d.edge_image_offsets[side][e + 1]; ++k)
+      *out++ =
+          m_sp[1 - side].to_face_location(d.location[d.edge_image_vertices[side][k]][1 - side]);
+    return OK;
+  }
+  /// @}
+
 #ifndef DOXYGEN_RUNNING
+  /// the overlay data (built if needed); check `error` first
+  struct Overlay_cache
+  {
+    Error_code error = ERROR_NOT_COMPATIBLE;
+    std::string message;
+    internal::Overlay_data data;
+    double seconds = 0;
+  };
+  const Overlay_cache& overlay() const {
+    std::lock_guard<std::mutex> lock(m_overlay_mutex);
+    if(!m_overlay) {
+      auto o = std::make_shared<Overlay_cache>();
+      if(is_compatible()) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const internal::Triangulation& A = m_sp[0].core().intrinsic();
+        std::vector<int> vb(A.vertices_capacity(), -1), hb(A.halfedges_capacity(), -1);
+        for(int v = 0; v < A.vertices_capacity(); ++v)
+          if(A.vertex_alive(v))
+            vb[v] = corresponding_vertex(0, v);
+        for(int h = 0; h < A.halfedges_capacity(); ++h)
+          if(A.edge_alive(h >> 1))
+            hb[h] = corresponding_halfedge(0, h);
+        internal::Overlay_builder<typename Traits::Layout_kernel> builder(m_sp[0].core(),
+                                                                          m_sp[1].core(), vb, hb);
+        o->error = builder.build(o->data, o->message);
+        o->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      } else {
+        o->message = get_error_message(ERROR_NOT_COMPATIBLE);
+      }
+      m_overlay = o;
+    }
+    return *m_overlay;
+  }
   const internal::Cit_core<typename Traits::Layout_kernel>& core() const { return m_core; }
   internal::Cit_core<typename Traits::Layout_kernel>& core() { return m_core; }
 #endif
 
 private:
   void repoint() { m_core.tri.p = {{&m_sp[0].core(), &m_sp[1].core()}}; }
+  void invalidate_overlay() {
+    std::lock_guard<std::mutex> lock(m_overlay_mutex);
+    m_overlay.reset();
+  }
+
+  // maps p on side P to the other side through the overlay polygon containing it
+  std::optional<Face_location> map_point(int P, const Face_location& p) const {
+    const Overlay_cache& o = overlay();
+    if(o.error != OK)
+      return std::nullopt;
+    const internal::Overlay_data& d = o.data;
+    typedef internal::Signpost_core<typename Traits::Layout_kernel> Core;
+    const internal::Triangulation& I = m_sp[P].core().input();
+    const Surface_point q = m_sp[P].to_surface_point(p);
+    // candidate input faces
+    std::array<int, 16> small;
+    std::vector<int> faces;
+    int nf = 0;
+    auto add = [&](int f) {
+      if(nf < int(small.size()))
+        small[nf] = f;
+      else
+        faces.push_back(f);
+      ++nf;
+    };
+    if(q.is_face())
+      add(q.element);
+    else if(q.is_edge()) {
+      add(I.face(2 * q.element));
+      add(I.face(2 * q.element + 1));
+    } else {
+      const int h0 = I.vertex_halfedge[q.element];
+      int h = h0;
+      do {
+        add(I.face(h));
+        h = I.ccw(h);
+      } while(h != h0);
+    }
+    double best = -std::numeric_limits<double>::infinity();
+    std::array<double, 3> best_b{{0, 0, 0}};
+    int best_face = -1;
+    for(int k = 0; k < nf; ++k) {
+      const int F = k < int(small.size()) ? small[k] : faces[k - int(small.size())];
+      std::array<double, 3> b;
+      if(!Core::in_face(I, q, F, b))
+        continue;
+      for(int j = d.face_polygon_offsets[P][F]; j < d.face_polygon_offsets[P][F + 1]; ++j) {
+        const int poly = d.face_polygons[P][j];
+        const int c0 = d.polygon_begin(poly), n = d.polygon_size(poly);
+        const std::array<double, 3>& x0 = d.corner_barycentric[c0][P];
+        for(int i = 1; i + 1 < n; ++i) {
+          const std::array<double, 3>& x1 = d.corner_barycentric[c0 + i][P];
+          const std::array<double, 3>& x2 = d.corner_barycentric[c0 + i + 1][P];
+          // 2D chart of the face: the last two barycentric coordinates
+          const double ax = x1[1] - x0[1], ay = x1[2] - x0[2];
+          const double bx = x2[1] - x0[1], by = x2[2] - x0[2];
+          const double px = b[1] - x0[1], py = b[2] - x0[2];
+          const double det = ax * by - ay * bx;
+          if(!(std::abs(det) > 0))
+            continue;
+          const double l1 = (px * by - py * bx) / det, l2 = (ax * py - ay * px) / det;
+          const double l0 = 1 - l1 - l2;
+          const double score = std::min(l0, std::min(l1, l2));
+          if(score > best) {
+            best = score;
+            best_face = d.polygon_input_face[poly][1 - P];
+            const std::array<double, 3>& y0 = d.corner_barycentric[c0][1 - P];
+            const std::array<double, 3>& y1 = d.corner_barycentric[c0 + i][1 - P];
+            const std::array<double, 3>& y2 = d.corner_barycentric[c0 + i + 1][1 - P];
+            const double w0 = std::max(0.0, l0), w1 = std::max(0.0, l1), w2 = std::max(0.0, l2);
+            const double sum = w0 + w1 + w2;
+            for(int c = 0; c < 3; ++c)
+              best_b[c] = (w0 * y0[c] + w1 * y1[c] + w2 * y2[c]) / sum;
+          }
+        }
+      }
+    }
+    if(best_face < 0)
+      return std::nullopt;
+    typedef typename Traits::FT FT;
+    return Face_location(m_sp[1 - P].input_face(best_face),
+                         {{FT(best_b[0]), FT(best_b[1]), FT(best_b[2])}});
+  }
   double mean_input_edge_length(int side) const {
     return m_sp[side].core().input_geometry().mean_edge_length;
   }
@@ -436,6 +614,8 @@ private:
   internal::Cit_core<typename Traits::Layout_kernel> m_core;
   std::array<Error_code, 2> m_input_error{{ERROR_EMPTY_MESH, ERROR_EMPTY_MESH}};
   std::string m_message;
+  mutable std::mutex m_overlay_mutex;
+  mutable std::shared_ptr<const Overlay_cache> m_overlay;
 };
 
 } // namespace Compatible_intrinsic_triangulations

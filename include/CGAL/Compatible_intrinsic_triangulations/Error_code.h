@@ -27,9 +27,13 @@ enum Error_code {
   ERROR_SPLIT_FAILED,               ///< a merged vertex could not be split
   ERROR_NOT_FLIPPABLE,              ///< an edge flip is geometrically or combinatorially infeasible
   ERROR_NOT_INSERTED_VERTEX,        ///< the operation needs an inserted (non-original) vertex
-  ERROR_INFEASIBLE_OPERATION        ///< a collapse, split, removal or relocation would fold a
+  ERROR_INFEASIBLE_OPERATION,       ///< a collapse, split, removal or relocation would fold a
                                     ///< triangle, make a self-edge or a vertex of degree below
                                     ///< three, or found no way to proceed
+  ERROR_NOT_COMPATIBLE,             ///< the operation needs a successfully built CIT
+  ERROR_OVERLAY_FAILED              ///< the overlay of the two meshes could not be assembled
+                                    ///< (a traced intrinsic edge missed its endpoint, or the
+                                    ///< crossings inside an intrinsic face are inconsistent)
 };
 
 /// \ingroup PkgCITRef
@@ -69,6 +73,10 @@ inline const char* get_error_message(Error_code code) {
     return "The vertex is an original vertex of the input mesh";
   case ERROR_INFEASIBLE_OPERATION:
     return "The operation would create folded or degenerate triangles";
+  case ERROR_NOT_COMPATIBLE:
+    return "No compatible intrinsic triangulation has been built";
+  case ERROR_OVERLAY_FAILED:
+    return "The overlay mesh could not be assembled from the traced intrinsic edges";
   }
   return "Unknown error";
 }

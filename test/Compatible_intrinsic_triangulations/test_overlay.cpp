@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The overlay mesh, edge images and the pointwise map (paper Sec. 5), checked against
+// invariants that do not depend on how they are built.
+#include "test_utils.h"
+
+#include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
+#include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
+#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+
+#include <cmath>
+
+using namespace cit_test;
+typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
+typedef Cit::Face_location Loc;
+typedef std::array<double, 3> V3;
+
+namespace {
+
+V3 sub(const V3& a, const V3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+V3 cross(const V3& a, const V3& b) {
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+
+struct Pair
+{
+  Mesh a, b;
+  Mesh::Property_map<Mesh::Vertex_index, Loc> a_img, b_img;
+  Pair() {
+    a_img = a.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
+    b_img = b.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
+  }
+};
+
+bool load_vase(Pair& p) {
+  if(!load_shared_mesh("vase/A-orig-refined.obj", p.a) ||
+     !load_shared_mesh("vase/B-orig-refined.obj", p.b))
+    return false;
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok);
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok);
+  return true;
+}
+
+double mesh_area(const Mesh& m) {
+  double s = 0;
+  for(auto f : faces(m)) {
+    auto h = halfedge(f, m);
+    const auto& p = m.point(source(h, m));
+    const auto& q = m.point(target(h, m));
+    const auto& r = m.point(target(next(h, m), m));
+    s += std::sqrt(CGAL::to_double(CGAL::squared_area(p, q, r)));
+  }
+  return s;
+}
+
+double diagonal(const Mesh& m) {
+  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(m);
+  return std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                   CGAL::square(bb.zmax() - bb.zmin()));
+}
+
+// the corners of input face f of side s in PMP order
+std::array<V3, 3> face_points(const Cit& cit, int s, int f) {
+  const auto& S = cit.triangulation(s);
+  const auto& I = S.core().input();
+  const std::array<int, 3> c = I.face_vertices(f);
+  std::array<V3, 3> r;
+  for(int i = 0; i < 3; ++i)
+    r[i] = S.core().input_geometry().positions[c[i]];
+  return r;
+}
+
+V3 combine(const std::array<V3, 3>& p, const std::array<double, 3>& b) {
+  V3 r{{0, 0, 0}};
+  for(int i = 0; i < 3; ++i)
+    for(int k = 0; k < 3; ++k)
+      r[k] += b[i] * p[i][k];
+  return r;
+}
+
+V3 position(const Cit& cit, int s, const Loc& l) {
+  return cit.triangulation(s).position(cit.triangulation(s).to_surface_point(l));
+}
+
+// all checks of the overlay of a built CIT
+void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* name) {
+  INFO(name << ": " << cit.overlay_message());
+  REQUIRE(cit.overlay_status() == CIT::OK);
+  const CIT::internal::Overlay_data& d = cit.overlay().data;
+  const double area[2] = {mesh_area(a), mesh_area(b)};
+  const double diag[2] = {diagonal(a), diagonal(b)};
+
+  // ---- tiling: polygon areas on each side, orientation in their input face, convexity in
+  // their intrinsic face
+  double sum[2] = {0, 0};
+  double min_signed[2] = {1e300, 1e300};
+  double worst_convexity = 0;
+  for(int p = 0; p < d.number_of_polygons(); ++p) {
+    const int c0 = d.polygon_begin(p), n = d.polygon_size(p);
+    REQUIRE(n >= 3);
+    for(int s = 0; s < 2; ++s) {
+      const std::array<V3, 3> fp = face_points(cit, s, d.polygon_input_face[p][s]);
+      const V3 normal = cross(sub(fp[1], fp[0]), sub(fp[2], fp[0]));
+      const V3 unit{{normal[0] / norm(normal), normal[1] / norm(normal), normal[2] / norm(normal)}};
+      V3 acc{{0, 0, 0}};
+      const V3 q0 = combine(fp, d.corner_barycentric[c0][s]);
+      for(int i = 1; i + 1 < n; ++i) {
+        const V3 q1 = combine(fp, d.corner_barycentric[c0 + i][s]);
+        const V3 q2 = combine(fp, d.corner_barycentric[c0 + i + 1][s]);
+        const V3 c = cross(sub(q1, q0), sub(q2, q0));
+        for(int k = 0; k < 3; ++k)
+          acc[k] += c[k];
+      }
+      const double signed_area = 0.5 * dot(acc, unit);
+      sum[s] += signed_area;
+      min_signed[s] = std::min(min_signed[s], signed_area);
+      // every corner's location is in that face with non-negative weights
+      for(int i = 0; i < n; ++i)
+        for(double w : d.corner_barycentric[c0 + i][s])
+          REQUIRE(w >= -1e-12);
+    }
+    // convex and counterclockwise in the layout of the intrinsic face
+    const auto L = cit.triangulation(0).face_layout(d.polygon_intrinsic_face[p]);
+    const double scale = std::abs((L[1][0] - L[0][0]) * (L[2][1] - L[0][1]) -
+                                  (L[1][1] - L[0][1]) * (L[2][0] - L[0][0]));
+    for(int i = 0; i < n; ++i) {
+      const auto& u = d.corner_layout[c0 + i];
+      const auto& v = d.corner_layout[c0 + (i + 1) % n];
+      const auto& w = d.corner_layout[c0 + (i + 2) % n];
+      const double turn = (v.x - u.x) * (w.y - v.y) - (v.y - u.y) * (w.x - v.x);
+      worst_convexity = std::min(worst_convexity, turn / scale);
+    }
+  }
+  WARN(name << ": " << d.number_of_polygons() << " polygons, " << d.number_of_vertices()
+            << " overlay vertices; area A " << sum[0] << " / " << area[0] << ", B " << sum[1]
+            << " / " << area[1] << "; smallest polygon area " << min_signed[0] << " / "
+            << min_signed[1] << "; worst convexity turn " << worst_convexity << "; built in "
+            << cit.overlay_seconds() << " s");
+  for(int s = 0; s < 2; ++s) {
+    REQUIRE(std::abs(sum[s] - area[s]) <= 1e-9 * area[s]);
+    REQUIRE(min_signed[s] >= -1e-12 * area[s]);
+  }
+  REQUIRE(worst_convexity >= -1e-9);
+
+  // ---- the overlay mesh: closed, same Euler characteristic as the inputs
+  Mesh overlay;
+  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
+  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
+  auto c_a = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_a").first;
+  auto c_b = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_b").first;
+  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, c_a, c_b) == CIT::OK);
+  REQUIRE(overlay.is_valid());
+  REQUIRE(CGAL::is_closed(overlay));
+  const long euler_a = long(num_vertices(a)) - long(num_edges(a)) + long(num_faces(a));
+  REQUIRE(long(num_vertices(overlay)) - long(num_edges(overlay)) + long(num_faces(overlay)) ==
+          euler_a);
+  REQUIRE(int(num_faces(overlay)) == d.number_of_polygons());
+  // vertex and corner locations describe the same points
+  for(auto h : halfedges(overlay)) {
+    if(is_border(h, overlay))
+      continue;
+    const auto v = target(h, overlay);
+    for(int s = 0; s < 2; ++s) {
+      const V3 p = position(cit, s, s == 0 ? c_a[h] : c_b[h]);
+      const V3 q = position(cit, s, s == 0 ? on_a[v] : on_b[v]);
+      REQUIRE(norm(sub(p, q)) <= 1e-12 * diag[s]);
+    }
+    const auto& pt = overlay.point(v);
+    const V3 pa = position(cit, 0, on_a[v]);
+    REQUIRE(std::abs(pt.x() - pa[0]) + std::abs(pt.y() - pa[1]) + std::abs(pt.z() - pa[2]) <=
+            1e-12 * diag[0]);
+  }
+
+  // ---- the pointwise map agrees with the overlay at every overlay vertex, both ways; in
+  // particular the A x B crossings found from A and from B agree
+  double worst_vertex = 0, worst_crossing = 0;
+  for(auto v : vertices(overlay)) {
+    const auto mb = cit.map_to_b(on_a[v]);
+    const auto ma = cit.map_to_a(on_b[v]);
+    REQUIRE(mb);
+    REQUIRE(ma);
+    const double eb = norm(sub(position(cit, 1, *mb), position(cit, 1, on_b[v]))) / diag[1];
+    const double ea = norm(sub(position(cit, 0, *ma), position(cit, 0, on_a[v]))) / diag[0];
+    worst_vertex = std::max(worst_vertex, std::max(ea, eb));
+  }
+  for(int w = 0; w < d.number_of_vertices(); ++w)
+    if(d.kind[w] == CIT::internal::Overlay_data::AB_CROSSING) {
+      const Loc la = cit.triangulation(0).to_face_location(d.location[w][0]);
+      const Loc lb = cit.triangulation(1).to_face_location(d.location[w][1]);
+      const double e =
+          norm(sub(position(cit, 1, *cit.map_to_b(la)), position(cit, 1, lb))) / diag[1];
+      worst_crossing = std::max(worst_crossing, e);
+    }
+  WARN(name << ": map vs overlay at vertices " << worst_vertex << ", at A x B crossings "
+            << worst_crossing << " (relative to the diagonal)");
+  REQUIRE(worst_vertex <= 1e-9);
+  REQUIRE(worst_crossing <= 1e-9);
+
+  // ---- round trip on random points of A and of B
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  double worst_round = 0;
+  for(int s = 0; s < 2; ++s) {
+    const Mesh& m = s == 0 ? a : b;
+    std::vector<Mesh::Face_index> fs(faces(m).begin(), faces(m).end());
+    for(int k = 0; k < 2000; ++k) {
+      const auto f = fs[std::size_t(u(gen) * double(fs.size())) % fs.size()];
+      double w0 = u(gen), w1 = u(gen);
+      if(w0 + w1 > 1) {
+        w0 = 1 - w0;
+        w1 = 1 - w1;
+      }
+      const Loc p(f, {{w0, w1, 1 - w0 - w1}});
+      const auto q = s == 0 ? cit.map_to_b(p) : cit.map_to_a(p);
+      REQUIRE(q);
+      const auto r = s == 0 ? cit.map_to_a(*q) : cit.map_to_b(*q);
+      REQUIRE(r);
+      worst_round =
+          std::max(worst_round, norm(sub(position(cit, s, *r), position(cit, s, p))) / diag[s]);
+    }
+  }
+  WARN(name << ": round trip " << worst_round);
+  REQUIRE(worst_round <= 1e-10);
+
+  // ---- edge images: one connected polyline from the image of the source to that of the
+  // target, consecutive points in a common face of the other mesh
+  for(int s = 0; s < 2; ++s) {
+    const Mesh& m = s == 0 ? a : b;
+    const auto& Q = cit.triangulation(1 - s);
+    int e_index = 0;
+    for(auto e : edges(m)) {
+      std::vector<Loc> img;
+      REQUIRE(cit.edge_image(s, e_index, std::back_inserter(img)) == CIT::OK);
+      REQUIRE(img.size() >= 2);
+      // ends: the images of the edge's endpoints (the locations of their CIT vertices)
+      const auto h = halfedge(e, m);
+      const int src = int(source(h, m)), dst = int(target(h, m));
+      const int vs = cit.corresponding_vertex(s, src), vt = cit.corresponding_vertex(s, dst);
+      REQUIRE(norm(sub(position(cit, 1 - s, img.front()), Q.position(Q.location(vs)))) <=
+              1e-12 * diag[1 - s]);
+      REQUIRE(norm(sub(position(cit, 1 - s, img.back()), Q.position(Q.location(vt)))) <=
+              1e-12 * diag[1 - s]);
+      for(std::size_t k = 0; k + 1 < img.size(); ++k) {
+        const Surface_point p = Q.to_surface_point(img[k]);
+        const Surface_point q = Q.to_surface_point(img[k + 1]);
+        REQUIRE((Q.core().adjacent(p, q) || p == q));
+      }
+      ++e_index;
+    }
+  }
+
+  // ---- energy from the overlay polygons (corners on A vs on B, areas scaled to 1)
+  double E = 0;
+  const double sa = 1 / std::sqrt(area[0]), sb = 1 / std::sqrt(area[1]);
+  for(int p = 0; p < d.number_of_polygons(); ++p) {
+    const int c0 = d.polygon_begin(p), n = d.polygon_size(p);
+    std::array<std::array<V3, 3>, 2> fp;
+    for(int s = 0; s < 2; ++s)
+      fp[s] = face_points(cit, s, d.polygon_input_face[p][s]);
+    // the best-shaped fan triangle gives J; the polygon's areas weight it
+    double best = -1;
+    double e_poly = 0;
+    double areas[2] = {0, 0};
+    std::array<std::vector<V3>, 2> q;
+    for(int s = 0; s < 2; ++s)
+      for(int i = 0; i < n; ++i) {
+        V3 x = combine(fp[s], d.corner_barycentric[c0 + i][s]);
+        for(double& c : x)
+          c *= s == 0 ? sa : sb;
+        q[s].push_back(x);
+      }
+    for(int s = 0; s < 2; ++s)
+      for(int i = 1; i + 1 < n; ++i)
+        areas[s] += 0.5 * norm(cross(sub(q[s][i], q[s][0]), sub(q[s][i + 1], q[s][0])));
+    for(int i = 1; i + 1 < n; ++i) {
+      // 2D frames of the triangle (0, i, i+1) on both sides
+      std::array<std::array<double, 4>, 2> D; // [x1 x2; y1 y2]
+      double area_t[2];
+      for(int s = 0; s < 2; ++s) {
+        const V3 e1 = sub(q[s][i], q[s][0]), e2 = sub(q[s][i + 1], q[s][0]);
+        const double l1 = norm(e1);
+        const V3 ux{{e1[0] / l1, e1[1] / l1, e1[2] / l1}};
+        const double x2 = dot(e2, ux);
+        const double y2 = norm(cross(ux, e2));
+        D[s] = {{l1, x2, 0, y2}};
+        area_t[s] = 0.5 * l1 * y2;
+      }
+      const double quality = std::min(area_t[0], area_t[1]);
+      if(quality <= best)
+        continue;
+      best = quality;
+      // J = DB DA^-1
+      const auto& A2 = D[0];
+      const auto& B2 = D[1];
+      const double det = A2[0] * A2[3] - A2[1] * A2[2];
+      const double i00 = A2[3] / det, i01 = -A2[1] / det, i10 = -A2[2] / det, i11 = A2[0] / det;
+      const double j00 = B2[0] * i00 + B2[1] * i10, j01 = B2[0] * i01 + B2[1] * i11;
+      const double j10 = B2[2] * i00 + B2[3] * i10, j11 = B2[2] * i01 + B2[3] * i11;
+      const double J2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
+      const double dJ = j00 * j11 - j01 * j10;
+      e_poly = areas[1] * J2 + areas[0] * J2 / (dJ * dJ);
+    }
+    if(best > 0)
+      E += e_poly;
+  }
+  WARN(name << ": energy from the overlay " << E << ", CIT energy " << cit.energy());
+  REQUIRE(std::abs(E - cit.energy()) <= 1e-8 * cit.energy());
+}
+
+template <class MakePair>
+void check_demo(MakePair make, const CIT::Demo_pair_options& o, const char* name) {
+  Pair p;
+  make(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  INFO(name);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  check_overlay(cit, p.a, p.b, name);
+}
+
+} // namespace
+
+TEST_CASE("overlay of the vase", "[overlay][data]") {
+  Pair p;
+  if(!load_vase(p))
+    return;
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  check_overlay(cit, p.a, p.b, "vase");
+}
+
+TEST_CASE("overlay of generated pairs", "[overlay]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 2000;
+  SECTION("genus 0") {
+    check_demo([](auto&... x) { return CIT::make_demo_pair_genus0(x...); }, o, "genus 0");
+  }
+  SECTION("genus 1") {
+    check_demo([](auto&... x) { return CIT::make_demo_pair_genus1(x...); }, o, "genus 1");
+  }
+  SECTION("genus 1, equal vertex counts, vertex-to-vertex images") {
+    o.equal_vertex_counts = true;
+    o.offset_parameters = false;
+    check_demo([](auto&... x) { return CIT::make_demo_pair_genus1(x...); }, o, "anchored");
+  }
+}
+
+TEST_CASE("overlay of an uninitialized CIT", "[overlay]") {
+  Pair p;
+  CIT::Demo_pair_options o;
+  o.target_faces = 300;
+  CIT::make_demo_pair_genus0(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.overlay_status() == CIT::ERROR_NOT_COMPATIBLE);
+  REQUIRE(!cit.map_to_b(p.b_img[*vertices(p.b).begin()]));
+  Mesh overlay;
+  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
+  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
+  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b) == CIT::ERROR_NOT_COMPATIBLE);
+  // after initialize() the overlay is available
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b) == CIT::OK);
+  REQUIRE(num_faces(overlay) > num_faces(p.a));
+}
