@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// render_png.h: a small software renderer for the examples (not part of the library). It draws
+// a polygon mesh with an orthographic camera fitted to its bounding box, a z-buffer, flat
+// Lambert shading from a headlight plus an ambient term, an optional texture (a procedural
+// checkerboard or an image file) looked up with per-corner texture coordinates, optional
+// polygon outlines and 2x2 supersampling, and writes the result as a PNG file.
+//
+// It uses stb_image_write.h (and stb_image.h to load texture images). Unless
+// CIT_RENDER_PNG_EXTERNAL_STB is defined, this header compiles both stb implementations as
+// static functions, once per translation unit (inside the include guard), so a program may
+// include it from several source files without duplicate symbols. It must then be the first
+// inclusion of the stb headers in its translation unit. Define CIT_RENDER_PNG_EXTERNAL_STB to
+// use implementations compiled elsewhere (for instance by linking libstb).
+
+#ifndef CIT_EXAMPLES_RENDER_PNG_H
+#define CIT_EXAMPLES_RENDER_PNG_H
+
+#ifndef CIT_RENDER_PNG_EXTERNAL_STB
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_BMP
+#define STBI_ONLY_TGA
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#endif
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
+#endif
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#ifndef CIT_RENDER_PNG_EXTERNAL_STB
+#undef STB_IMAGE_IMPLEMENTATION
+#undef STB_IMAGE_WRITE_IMPLEMENTATION
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace cit_render {
+
+using Vec3 = std::array<double, 3>;
+using Colour = std::array<unsigned char, 3>;
+
+/// A polygon mesh to draw: vertex positions, polygons as lists of vertex indices (at least 3,
+/// any orientation) and optionally one texture coordinate per polygon corner (`uvs` is either
+/// empty or has exactly the shape of `polygons`).
+struct Render_mesh
+{
+  std::vector<Vec3> positions;
+  std::vector<std::vector<int>> polygons;
+  std::vector<std::vector<std::array<double, 2>>> uvs;
+};
+
+/// The texture drawn with the texture coordinates. Texture coordinates are wrapped (only their
+/// fractional parts matter); (0, 0) is the bottom-left corner of an image.
+struct Texture
+{
+  enum Kind {
+    NONE,         ///< no texture: the surface colour
+    CHECKERBOARD, ///< `squares_per_unit` squares per unit of u and of v, two colours
+    IMAGE         ///< the RGB(A) image `image_file` (PNG, JPEG, BMP or TGA; alpha is ignored)
+  };
+  Kind kind = CHECKERBOARD;
+  double squares_per_unit = 8.;
+  Colour first_colour{{235, 235, 235}};
+  Colour second_colour{{200, 70, 50}};
+  std::string image_file;
+  bool bilinear = true; ///< bilinear image lookup, nearest texel otherwise
+};
+
+/// An orthographic view: the camera looks along `direction`; `up` (projected on the image
+/// plane) points to the top of the image.
+struct View
+{
+  Vec3 direction{{0., 0., -1.}};
+  Vec3 up{{0., 1., 0.}};
+};
+
+struct Render_options
+{
+  int width = 800; ///< image size in pixels (of one view)
+  int height = 800;
+  View view;
+  Colour background{{255, 255, 255}};
+  Colour surface_colour{{210, 210, 210}}; ///< without texture coordinates or texture
+  Texture texture;
+  bool draw_outlines = false; ///< draws the polygon edges (not the fan diagonals)
+  Colour outline_colour{{35, 35, 35}};
+  double outline_width = 1.; ///< in output pixels
+  bool supersample = true;   ///< 2x2 samples per pixel
+  double ambient = 0.25;     ///< shade = ambient + (1 - ambient) |cos(normal, view)|
+  double margin = 0.04;      ///< empty border around the fitted bounding box, fraction of size
+};
+
+namespace detail {
+
+struct Image
+{
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;
+};
+
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+inline bool normalize(Vec3& a) {
+  const double n = std::sqrt(dot(a, a));
+  if(!(n > 0.) || !std::isfinite(n))
+    return false;
+  for(double& x : a)
+    x /= n;
+  return true;
+}
+
+inline bool finite(const Vec3& a) {
+  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+class Texture_sampler
+{
+public:
+  bool init(const Texture& t, std::string& error) {
+    m_texture = t;
+    if(t.kind == Texture::CHECKERBOARD &&
+       !(t.squares_per_unit > 0. && std::isfinite(t.squares_per_unit)))
+    {
+      error = "invalid number of checkerboard squares per unit";
+      return false;
+    }
+    if(t.kind != Texture::IMAGE)
+      return true;
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load(t.image_file.c_str(), &w, &h, &channels, 3);
+    if(data == nullptr) {
+      const char* reason = stbi_failure_reason();
+      error = t.image_file + ": cannot read texture image" +
+              (reason != nullptr ? std::string(" (") + reason + ")" : std::string());
+      return false;
+    }
+    m_image.width = w;
+    m_image.height = h;
+    m_image.rgb.assign(data, data + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+    stbi_image_free(data);
+    if(w <= 0 || h <= 0) {
+      error = t.image_file + ": empty texture image";
+      return false;
+    }
+    return true;
+  }
+
+  bool has_texture() const { return m_texture.kind != Texture::NONE; }
+
+  // colour at (u, v), components in [0, 255]
+  std::array<double, 3> sample(double u, double v) const {
+    if(m_texture.kind == Texture::CHECKERBOARD) {
+      const double n = m_texture.squares_per_unit;
+      const long long i = static_cast<long long>(std::floor(u * n));
+      const long long j = static_cast<long long>(std::floor(v * n));
+      const Colour& c = ((i + j) % 2 == 0) ? m_texture.first_colour : m_texture.second_colour;
+      return {double(c[0]), double(c[1]), double(c[2])};
+    }
+    const double fu = u - std::floor(u);
+    const double fv = v - std::floor(v);
+    const int w = m_image.width;
+    const int h = m_image.height;
+    const double x = fu * w - 0.5;
+    const double y = (1. - fv) * h - 0.5; // image rows go down, v goes up
+    if(!m_texture.bilinear)
+      return texel(static_cast<int>(std::floor(x + 0.5)), static_cast<int>(std::floor(y + 0.5)));
+    const int x0 = static_cast<int>(std::floor(x));
+    const int y0 = static_cast<int>(std::floor(y));
+    const double ax = x - x0;
+    const double ay = y - y0;
+    const std::array<double, 3> c00 = texel(x0, y0), c10 = texel(x0 + 1, y0),
+                                c01 = texel(x0, y0 + 1), c11 = texel(x0 + 1, y0 + 1);
+    std::array<double, 3> c;
+    for(int k = 0; k < 3; ++k)
+      c[k] =
+          (1. - ay) * ((1. - ax) * c00[k] + ax * c10[k]) + ay * ((1. - ax) * c01[k] + ax * c11[k]);
+    return c;
+  }
+
+private:
+  std::array<double, 3> texel(int x, int y) const {
+    const int w = m_image.width;
+    const int h = m_image.height;
+    x = ((x % w) + w) % w;
+    y = ((y % h) + h) % h;
+    const std::size_t i =
+        (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) *
+        3;
+    return {double(m_image.rgb[i]), double(m_image.rgb[i + 1]), double(m_image.rgb[i + 2])};
+  }
+
+  Texture m_texture;
+  Image m_image;
+};
+
+inline bool check_mesh(const Render_mesh& mesh, std::string& error) {
+  if(mesh.polygons.empty()) {
+    error = "nothing to render: the mesh has no polygon";
+    return false;
+  }
+  for(std::size_t i = 0; i < mesh.positions.size(); ++i)
+    if(!finite(mesh.positions[i])) {
+      error = "vertex " + std::to_string(i) + " has a non-finite coordinate";
+      return false;
+    }
+  const bool with_uv = !mesh.uvs.empty();
+  if(with_uv && mesh.uvs.size() != mesh.polygons.size()) {
+    error = "the texture coordinates do not have the shape of the polygons";
+    return false;
+  }
+  for(std::size_t i = 0; i < mesh.polygons.size(); ++i) {
+    const std::vector<int>& p = mesh.polygons[i];
+    if(p.size() < 3) {
+      error = "polygon " + std::to_string(i) + " has fewer than 3 corners";
+      return false;
+    }
+    for(int v : p)
+      if(v < 0 || static_cast<std::size_t>(v) >= mesh.positions.size()) {
+        error =
+            "polygon " + std::to_string(i) + " has an invalid vertex index " + std::to_string(v);
+        return false;
+      }
+    if(with_uv) {
+      if(mesh.uvs[i].size() != p.size()) {
+        error = "the texture coordinates do not have the shape of the polygons";
+        return false;
+      }
+      for(const auto& t : mesh.uvs[i])
+        if(!std::isfinite(t[0]) || !std::isfinite(t[1])) {
+          error = "polygon " + std::to_string(i) + " has a non-finite texture coordinate";
+          return false;
+        }
+    }
+  }
+  return true;
+}
+
+inline bool check_options(const Render_options& opt, std::string& error) {
+  if(opt.width < 1 || opt.height < 1 || opt.width > 16384 || opt.height > 16384) {
+    error = "invalid image size (1 to 16384 pixels per side)";
+    return false;
+  }
+  if(!(opt.ambient >= 0. && opt.ambient <= 1.)) {
+    error = "invalid ambient term (range [0, 1])";
+    return false;
+  }
+  if(!(opt.margin >= 0. && opt.margin < 0.5)) {
+    error = "invalid margin (range [0, 0.5))";
+    return false;
+  }
+  if(!(opt.outline_width >= 0. && std::isfinite(opt.outline_width))) {
+    error = "invalid outline width";
+    return false;
+  }
+  return true;
+}
+
+// Renders one view into `out` (opt.width x opt.height pixels). The mesh and the options must
+// have been checked.
+inline bool render_view(const Render_mesh& mesh,
+                        const Render_options& opt,
+                        const View& view,
+                        const Texture_sampler& sampler,
+                        Image& out,
+                        std::string& error) {
+  Vec3 forward = view.direction;
+  Vec3 up = view.up;
+  if(!finite(forward) || !finite(up) || !normalize(forward)) {
+    error = "invalid view direction";
+    return false;
+  }
+  Vec3 right = cross(forward, up);
+  if(!normalize(right)) {
+    error = "the up vector is parallel to the view direction";
+    return false;
+  }
+  up = cross(right, forward);
+
+  const int ss = opt.supersample ? 2 : 1;
+  const int W = opt.width * ss;
+  const int H = opt.height * ss;
+
+  // fit the projected bounding box of the used vertices
+  Vec3 lo{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+           std::numeric_limits<double>::infinity()}};
+  Vec3 hi{{-lo[0], -lo[1], -lo[2]}};
+  for(const auto& p : mesh.polygons)
+    for(int v : p)
+      for(int k = 0; k < 3; ++k) {
+        lo[k] = (std::min)(lo[k], mesh.positions[static_cast<std::size_t>(v)][k]);
+        hi[k] = (std::max)(hi[k], mesh.positions[static_cast<std::size_t>(v)][k]);
+      }
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  double ymin = xmin, ymax = -xmin;
+  for(int corner = 0; corner < 8; ++corner) {
+    const Vec3 c{
+        {(corner & 1) ? hi[0] : lo[0], (corner & 2) ? hi[1] : lo[1], (corner & 4) ? hi[2] : lo[2]}};
+    xmin = (std::min)(xmin, dot(c, right));
+    xmax = (std::max)(xmax, dot(c, right));
+    ymin = (std::min)(ymin, dot(c, up));
+    ymax = (std::max)(ymax, dot(c, up));
+  }
+  const double usable = 1. - 2. * opt.margin;
+  const double sx = (xmax > xmin) ? usable * W / (xmax - xmin) : 1.;
+  const double sy = (ymax > ymin) ? usable * H / (ymax - ymin) : 1.;
+  const double scale = (std::min)(sx, sy);
+  const double cx = 0.5 * (xmin + xmax);
+  const double cy = 0.5 * (ymin + ymax);
+
+  std::vector<Vec3> screen(mesh.positions.size());
+  for(std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Vec3& p = mesh.positions[i];
+    screen[i] = Vec3{{0.5 * W + (dot(p, right) - cx) * scale, 0.5 * H - (dot(p, up) - cy) * scale,
+                      dot(p, forward)}};
+  }
+
+  const std::size_t n_pixels = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
+  std::vector<double> depth(n_pixels, std::numeric_limits<double>::infinity());
+  std::vector<float> colour(3 * n_pixels);
+  for(std::size_t i = 0; i < n_pixels; ++i)
+    for(int k = 0; k < 3; ++k)
+      colour[3 * i + static_cast<std::size_t>(k)] =
+          float(opt.background[static_cast<std::size_t>(k)]);
+
+  const bool textured = sampler.has_texture() && !mesh.uvs.empty();
+  const double half_outline = 0.5 * opt.outline_width * ss;
+
+  for(std::size_t pi = 0; pi < mesh.polygons.size(); ++pi) {
+    const std::vector<int>& poly = mesh.polygons[pi];
+    const std::size_t m = poly.size();
+    // Newell normal
+    Vec3 normal{{0., 0., 0.}};
+    for(std::size_t k = 0; k < m; ++k) {
+      const Vec3& a = mesh.positions[static_cast<std::size_t>(poly[k])];
+      const Vec3& b = mesh.positions[static_cast<std::size_t>(poly[(k + 1) % m])];
+      normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    const double lambert = normalize(normal) ? std::abs(dot(normal, forward)) : 0.;
+    const double shade = opt.ambient + (1. - opt.ambient) * lambert;
+
+    for(std::size_t k = 1; k + 1 < m; ++k) {
+      const std::size_t corner[3] = {0, k, k + 1};
+      const Vec3& a = screen[static_cast<std::size_t>(poly[0])];
+      const Vec3& b = screen[static_cast<std::size_t>(poly[k])];
+      const Vec3& c = screen[static_cast<std::size_t>(poly[k + 1])];
+      const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      if(!(std::abs(area) > 1e-12))
+        continue;
+      // which triangle edges are polygon edges: opposite a (b-c), opposite b (c-a), opposite c
+      const bool real_edge[3] = {true, k + 2 == m, k == 1};
+      const double edge_length[3] = {std::hypot(c[0] - b[0], c[1] - b[1]),
+                                     std::hypot(a[0] - c[0], a[1] - c[1]),
+                                     std::hypot(b[0] - a[0], b[1] - a[1])};
+      const int x0 = (std::max)(0, static_cast<int>(std::floor((std::min)({a[0], b[0], c[0]}))));
+      const int x1 = (std::min)(W - 1, static_cast<int>(std::ceil((std::max)({a[0], b[0], c[0]}))));
+      const int y0 = (std::max)(0, static_cast<int>(std::floor((std::min)({a[1], b[1], c[1]}))));
+      const int y1 = (std::min)(H - 1, static_cast<int>(std::ceil((std::max)({a[1], b[1], c[1]}))));
+      for(int y = y0; y <= y1; ++y)
+        for(int x = x0; x <= x1; ++x) {
+          const double px = x + 0.5;
+          const double py = y + 0.5;
+          const double e[3] = {(c[0] - b[0]) * (py - b[1]) - (c[1] - b[1]) * (px - b[0]),
+                               (a[0] - c[0]) * (py - c[1]) - (a[1] - c[1]) * (px - c[0]),
+                               (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0])};
+          const double w[3] = {e[0] / area, e[1] / area, e[2] / area};
+          const double tolerance = -1e-9;
+          if(w[0] < tolerance || w[1] < tolerance || w[2] < tolerance)
+            continue;
+          const double z = w[0] * a[2] + w[1] * b[2] + w[2] * c[2];
+          const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(W) +
+                                    static_cast<std::size_t>(x);
+          if(!(z < depth[index]))
+            continue;
+          depth[index] = z;
+
+          bool on_outline = false;
+          if(opt.draw_outlines)
+            for(int j = 0; j < 3; ++j)
+              if(real_edge[j] && edge_length[j] > 0. &&
+                 std::abs(e[j]) / edge_length[j] < half_outline)
+                on_outline = true;
+          std::array<double, 3> rgb;
+          if(on_outline) {
+            for(int j = 0; j < 3; ++j)
+              rgb[j] = opt.outline_colour[static_cast<std::size_t>(j)];
+          } else {
+            if(textured) {
+              const auto& t = mesh.uvs[pi];
+              const double u =
+                  w[0] * t[corner[0]][0] + w[1] * t[corner[1]][0] + w[2] * t[corner[2]][0];
+              const double v =
+                  w[0] * t[corner[0]][1] + w[1] * t[corner[1]][1] + w[2] * t[corner[2]][1];
+              rgb = sampler.sample(u, v);
+            } else {
+              for(int j = 0; j < 3; ++j)
+                rgb[j] = opt.surface_colour[static_cast<std::size_t>(j)];
+            }
+            for(double& ch : rgb)
+              ch *= shade;
+          }
+          for(int j = 0; j < 3; ++j)
+            colour[3 * index + static_cast<std::size_t>(j)] = float(rgb[j]);
+        }
+    }
+  }
+
+  // downsample
+  out.width = opt.width;
+  out.height = opt.height;
+  out.rgb.assign(static_cast<std::size_t>(opt.width) * static_cast<std::size_t>(opt.height) * 3, 0);
+  for(int y = 0; y < opt.height; ++y)
+    for(int x = 0; x < opt.width; ++x)
+      for(int k = 0; k < 3; ++k) {
+        double sum = 0.;
+        for(int dy = 0; dy < ss; ++dy)
+          for(int dx = 0; dx < ss; ++dx)
+            sum += colour[3 * (static_cast<std::size_t>(y * ss + dy) * static_cast<std::size_t>(W) +
+                               static_cast<std::size_t>(x * ss + dx)) +
+                          static_cast<std::size_t>(k)];
+        const double value = sum / (ss * ss);
+        out.rgb[3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(opt.width) +
+                     static_cast<std::size_t>(x)) +
+                static_cast<std::size_t>(k)] =
+            static_cast<unsigned char>((std::min)(255., (std::max)(0., std::round(value))));
+      }
+  return true;
+}
+
+inline bool write_png(const std::string& file, const Image& image, std::string& error) {
+  if(stbi_write_png(file.c_str(), image.width, image.height, 3, image.rgb.data(),
+                    image.width * 3) == 0)
+  {
+    error = file + ": cannot write PNG file";
+    return false;
+  }
+  return true;
+}
+
+} // namespace detail
+
+/// Renders several views of `mesh` side by side, from left to right, each `opt.width` x
+/// `opt.height` pixels with its own camera fit (`opt.view` is not used), and writes them to the
+/// PNG file `file`. Returns false with a message in `error` if the mesh or the options are
+/// invalid, the texture image cannot be read or the file cannot be written.
+inline bool render_png_views(const std::string& file,
+                             const Render_mesh& mesh,
+                             const Render_options& opt,
+                             const std::vector<View>& views,
+                             std::string& error) {
+  error.clear();
+  if(views.empty()) {
+    error = "no view to render";
+    return false;
+  }
+  if(!detail::check_mesh(mesh, error) || !detail::check_options(opt, error))
+    return false;
+  if(static_cast<long long>(opt.width) * static_cast<long long>(views.size()) > 65536) {
+    error = "the combined image is too wide";
+    return false;
+  }
+  detail::Texture_sampler sampler;
+  if(!sampler.init(opt.texture, error))
+    return false;
+  detail::Image combined;
+  combined.width = opt.width * static_cast<int>(views.size());
+  combined.height = opt.height;
+  combined.rgb.resize(static_cast<std::size_t>(combined.width) *
+                      static_cast<std::size_t>(combined.height) * 3);
+  for(std::size_t i = 0; i < views.size(); ++i) {
+    detail::Image one;
+    if(!detail::render_view(mesh, opt, views[i], sampler, one, error))
+      return false;
+    for(int y = 0; y < opt.height; ++y)
+      std::copy_n(one.rgb.begin() + static_cast<std::ptrdiff_t>(y) * opt.width * 3,
+                  static_cast<std::size_t>(opt.width) * 3,
+                  combined.rgb.begin() + (static_cast<std::ptrdiff_t>(y) * combined.width +
+                                          static_cast<std::ptrdiff_t>(i) * opt.width) *
+                                             3);
+  }
+  return detail::write_png(file, combined, error);
+}
+
+/// Renders `mesh` seen along `opt.view` and writes the image to the PNG file `file`. Returns
+/// false with a message in `error` if the mesh or the options are invalid, the texture image
+/// cannot be read or the file cannot be written.
+inline bool render_png(const std::string& file,
+                       const Render_mesh& mesh,
+                       const Render_options& opt,
+                       std::string& error) {
+  return render_png_views(file, mesh, opt, std::vector<View>(1, opt.view), error);
+}
+
+/// Writes the checkerboard `texture` (kind `CHECKERBOARD`) as a `size` x `size` PNG image
+/// covering one unit of texture coordinates, so that an OBJ viewer shows what `render_png()`
+/// draws. For squares with sharp edges, choose `size` a multiple of `squares_per_unit`.
+inline bool write_checkerboard_png(const std::string& file,
+                                   int size,
+                                   const Texture& texture,
+                                   std::string& error) {
+  error.clear();
+  if(texture.kind != Texture::CHECKERBOARD) {
+    error = "the texture is not a checkerboard";
+    return false;
+  }
+  if(size < 1 || size > 16384) {
+    error = "invalid image size (1 to 16384 pixels per side)";
+    return false;
+  }
+  detail::Texture_sampler sampler;
+  if(!sampler.init(texture, error))
+    return false;
+  detail::Image image;
+  image.width = image.height = size;
+  image.rgb.resize(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 3);
+  for(int y = 0; y < size; ++y)
+    for(int x = 0; x < size; ++x) {
+      const auto c = sampler.sample((x + 0.5) / size, 1. - (y + 0.5) / size);
+      for(int k = 0; k < 3; ++k)
+        image.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
+                   static_cast<std::size_t>(x)) *
+                      3 +
+                  static_cast<std::size_t>(k)] = static_cast<unsigned char>(c[k]);
+    }
+  return detail::write_png(file, image, error);
+}
+
+} // namespace cit_render
+
+#endif // CIT_EXAMPLES_RENDER_PNG_H
