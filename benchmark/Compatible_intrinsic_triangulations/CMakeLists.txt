@@ -8,3 +8,8 @@ add_executable(bench_initialize bench_initialize.cpp)
 target_link_libraries(bench_initialize PRIVATE CGAL::Compatible_intrinsic_triangulations
                                                cit_project_flags)
 target_compile_definitions(bench_initialize PRIVATE CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}")
+
+add_executable(bench_overlay bench_overlay.cpp)
+target_link_libraries(bench_overlay PRIVATE CGAL::Compatible_intrinsic_triangulations
+                                            cit_project_flags)
+target_compile_definitions(bench_overlay PRIVATE CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}")

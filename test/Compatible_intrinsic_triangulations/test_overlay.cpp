@@ -7,6 +7,8 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
+#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
@@ -106,33 +108,30 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
       const std::array<V3, 3> fp = face_points(cit, s, d.polygon_input_face[p][s]);
       const V3 normal = cross(sub(fp[1], fp[0]), sub(fp[2], fp[0]));
       const V3 unit{{normal[0] / norm(normal), normal[1] / norm(normal), normal[2] / norm(normal)}};
+      std::vector<V3> q;
+      for(int i = 0; i < n; ++i) {
+        const std::array<double, 3> w = d.corner_barycentric(s, p, c0 + i);
+        // every corner's location is in that face with non-negative weights
+        for(double x : w)
+          REQUIRE(x >= -1e-12);
+        q.push_back(combine(fp, w));
+      }
       V3 acc{{0, 0, 0}};
-      const V3 q0 = combine(fp, d.corner_barycentric[c0][s]);
       for(int i = 1; i + 1 < n; ++i) {
-        const V3 q1 = combine(fp, d.corner_barycentric[c0 + i][s]);
-        const V3 q2 = combine(fp, d.corner_barycentric[c0 + i + 1][s]);
-        const V3 c = cross(sub(q1, q0), sub(q2, q0));
+        const V3 c = cross(sub(q[i], q[0]), sub(q[i + 1], q[0]));
         for(int k = 0; k < 3; ++k)
           acc[k] += c[k];
       }
       const double signed_area = 0.5 * dot(acc, unit);
       sum[s] += signed_area;
       min_signed[s] = std::min(min_signed[s], signed_area);
-      // every corner's location is in that face with non-negative weights
-      for(int i = 0; i < n; ++i)
-        for(double w : d.corner_barycentric[c0 + i][s])
-          REQUIRE(w >= -1e-12);
-    }
-    // convex and counterclockwise in the layout of the intrinsic face
-    const auto L = cit.triangulation(0).face_layout(d.polygon_intrinsic_face[p]);
-    const double scale = std::abs((L[1][0] - L[0][0]) * (L[2][1] - L[0][1]) -
-                                  (L[1][1] - L[0][1]) * (L[2][0] - L[0][0]));
-    for(int i = 0; i < n; ++i) {
-      const auto& u = d.corner_layout[c0 + i];
-      const auto& v = d.corner_layout[c0 + (i + 1) % n];
-      const auto& w = d.corner_layout[c0 + (i + 2) % n];
-      const double turn = (v.x - u.x) * (w.y - v.y) - (v.y - u.y) * (w.x - v.x);
-      worst_convexity = std::min(worst_convexity, turn / scale);
+      // convex and counterclockwise in the plane of the face, hence in the layout of the
+      // intrinsic face too (the two are isometric on the polygon); relative to the face area
+      const double face_area2 = norm(normal);
+      for(int i = 0; i < n; ++i) {
+        const V3 turn = cross(sub(q[(i + 1) % n], q[i]), sub(q[(i + 2) % n], q[(i + 1) % n]));
+        worst_convexity = std::min(worst_convexity, dot(turn, unit) / face_area2);
+      }
     }
   }
   WARN(name << ": " << d.number_of_polygons() << " polygons, " << d.number_of_vertices()
@@ -268,7 +267,7 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
     std::array<std::vector<V3>, 2> q;
     for(int s = 0; s < 2; ++s)
       for(int i = 0; i < n; ++i) {
-        V3 x = combine(fp[s], d.corner_barycentric[c0 + i][s]);
+        V3 x = combine(fp[s], d.corner_barycentric(s, p, c0 + i));
         for(double& c : x)
           c *= s == 0 ? sa : sb;
         q[s].push_back(x);
@@ -311,6 +310,107 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
   REQUIRE(std::abs(E - cit.energy()) <= 1e-8 * cit.energy());
 }
 
+typedef Mesh::Property_map<Mesh::Halfedge_index, K::Point_2> Uv_map;
+
+// barycentric coordinates of 3D point x in the triangle (p0, p1, p2), by projection
+std::array<double, 3> barycentric_3d(const std::array<V3, 3>& p, const V3& x) {
+  const V3 e1 = sub(p[1], p[0]), e2 = sub(p[2], p[0]), d = sub(x, p[0]);
+  const double a = dot(e1, e1), b = dot(e1, e2), c = dot(e2, e2), u = dot(d, e1), v = dot(d, e2);
+  const double det = a * c - b * b;
+  const double l1 = (c * u - b * v) / det, l2 = (a * v - b * u) / det;
+  return {{1 - l1 - l2, l1, l2}};
+}
+
+// B's texture carried to the overlay through the corner locations: seams survive, every
+// corner's texture coordinate is the one of its own face of B, and a lookup through the
+// overlay equals a lookup through the pointwise map
+void check_texture(const Cit& cit,
+                   const Mesh& a,
+                   const Mesh& b,
+                   Uv_map uv_b,
+                   const char* name,
+                   bool every_edge_is_a_seam) {
+  Mesh overlay;
+  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
+  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
+  auto c_a = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_a").first;
+  auto c_b = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_b").first;
+  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, c_a, c_b) == CIT::OK);
+  auto uv = overlay.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  double worst_chart = 0;
+  for(auto h : halfedges(overlay)) {
+    if(is_border(h, overlay))
+      continue;
+    uv[h] = CIT::interpolate_corner(c_b[h], b, uv_b);
+    // independent: the corner's 3D position on B, projected into the face of its polygon
+    const auto fb = c_b[h].first;
+    const auto hb = halfedge(fb, b);
+    std::array<V3, 3> tri;
+    std::array<K::Point_2, 3> uvt{{uv_b[prev(hb, b)], uv_b[hb], uv_b[next(hb, b)]}};
+    int i = 0;
+    for(auto v : {source(hb, b), target(hb, b), target(next(hb, b), b)}) {
+      const auto& q = b.point(v);
+      tri[i++] = {{q.x(), q.y(), q.z()}};
+    }
+    const std::array<double, 3> w = barycentric_3d(tri, position(cit, 1, on_b[target(h, overlay)]));
+    const double eu = w[0] * uvt[0].x() + w[1] * uvt[1].x() + w[2] * uvt[2].x() - uv[h].x();
+    const double ev = w[0] * uvt[0].y() + w[1] * uvt[1].y() + w[2] * uvt[2].y() - uv[h].y();
+    worst_chart = std::max(worst_chart, std::abs(eu) + std::abs(ev));
+    for(double x : w)
+      REQUIRE(x >= -1e-9);
+  }
+  // seams: overlay vertices on B's input edges with several texture coordinates
+  std::size_t seam_vertices = 0;
+  for(auto v : vertices(overlay)) {
+    const Surface_point p = cit.triangulation(1).to_surface_point(on_b[v]);
+    std::vector<K::Point_2> values;
+    for(auto h : CGAL::halfedges_around_target(v, overlay))
+      if(!is_border(h, overlay))
+        values.push_back(uv[h]);
+    std::sort(values.begin(), values.end());
+    const bool several = std::unique(values.begin(), values.end()) - values.begin() > 1;
+    seam_vertices += several;
+    if(every_edge_is_a_seam && !p.is_face())
+      REQUIRE(several);
+    if(p.is_face())
+      REQUIRE(!several); // inside a face of B a vertex has one texture coordinate
+  }
+  // a texture lookup through the overlay (linear in each polygon) equals one through the map
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(0.05, 1);
+  double worst_lookup = 0;
+  for(auto f : faces(overlay)) {
+    std::vector<Mesh::Halfedge_index> hs;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, overlay), overlay))
+      hs.push_back(h);
+    // a random interior point: positive weights on the corners
+    std::vector<double> w(hs.size());
+    double sw = 0;
+    for(double& x : w)
+      sw += (x = u(gen));
+    std::array<double, 3> bary_a{{0, 0, 0}};
+    double pu = 0, pv = 0;
+    for(std::size_t k = 0; k < hs.size(); ++k) {
+      const double x = w[k] / sw;
+      for(int c = 0; c < 3; ++c)
+        bary_a[c] += x * c_a[hs[k]].second[c];
+      pu += x * uv[hs[k]].x();
+      pv += x * uv[hs[k]].y();
+    }
+    const auto q = cit.map_to_b(Loc(c_a[hs[0]].first, bary_a));
+    REQUIRE(q);
+    const K::Point_2 t = CIT::interpolate_corner(*q, b, uv_b);
+    if(q->first == c_b[hs[0]].first)
+      worst_lookup = std::max(worst_lookup, std::abs(t.x() - pu) + std::abs(t.y() - pv));
+  }
+  WARN(name << ": texture: " << seam_vertices << " seam vertices, corner chart error "
+            << worst_chart << ", lookup overlay vs map " << worst_lookup);
+  REQUIRE(seam_vertices > 0);
+  REQUIRE(worst_chart <= 1e-9);
+  REQUIRE(worst_lookup <= 1e-9);
+  (void)a;
+}
+
 template <class MakePair>
 void check_demo(MakePair make, const CIT::Demo_pair_options& o, const char* name) {
   Pair p;
@@ -346,6 +446,35 @@ TEST_CASE("overlay of generated pairs", "[overlay]") {
     o.offset_parameters = false;
     check_demo([](auto&... x) { return CIT::make_demo_pair_genus1(x...); }, o, "anchored");
   }
+}
+
+TEST_CASE("texture transfer keeps seams", "[overlay]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 1500;
+  for(int atlas = 0; atlas < 2; ++atlas) {
+    Pair p;
+    CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+    Uv_map uv_b = p.b.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+    if(atlas == 0)
+      REQUIRE(CIT::compute_per_face_uv_atlas(p.b, uv_b));
+    else
+      REQUIRE(CIT::compute_cylindrical_uv_atlas(p.b, uv_b));
+    check_texture(cit, p.a, p.b, uv_b, atlas == 0 ? "per-face atlas" : "cylindrical atlas",
+                  atlas == 0);
+  }
+}
+
+TEST_CASE("texture transfer on the vase", "[overlay][data]") {
+  Pair p;
+  if(!load_vase(p))
+    return;
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  Uv_map uv_b = p.b.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  REQUIRE(CIT::compute_cylindrical_uv_atlas(p.b, uv_b));
+  check_texture(cit, p.a, p.b, uv_b, "vase, cylindrical atlas", false);
 }
 
 TEST_CASE("overlay of an uninitialized CIT", "[overlay]") {

@@ -515,16 +515,17 @@ public:
     }
     return *m_overlay;
   }
+  /// drops the cached overlay (the next query rebuilds it; benchmarks use this)
+  void invalidate_overlay() {
+    std::lock_guard<std::mutex> lock(m_overlay_mutex);
+    m_overlay.reset();
+  }
   const internal::Cit_core<typename Traits::Layout_kernel>& core() const { return m_core; }
   internal::Cit_core<typename Traits::Layout_kernel>& core() { return m_core; }
 #endif
 
 private:
   void repoint() { m_core.tri.p = {{&m_sp[0].core(), &m_sp[1].core()}}; }
-  void invalidate_overlay() {
-    std::lock_guard<std::mutex> lock(m_overlay_mutex);
-    m_overlay.reset();
-  }
 
   // maps p on side P to the other side through the overlay polygon containing it
   std::optional<Face_location> map_point(int P, const Face_location& p) const {
@@ -570,15 +571,16 @@ private:
       for(int j = d.face_polygon_offsets[P][F]; j < d.face_polygon_offsets[P][F + 1]; ++j) {
         const int poly = d.face_polygons[P][j];
         const int c0 = d.polygon_begin(poly), n = d.polygon_size(poly);
-        const std::array<double, 3>& x0 = d.corner_barycentric[c0][P];
+        const std::array<double, 3> x0 = d.corner_barycentric(P, poly, c0);
+        std::array<double, 3> x1 = d.corner_barycentric(P, poly, c0 + 1);
         for(int i = 1; i + 1 < n; ++i) {
-          const std::array<double, 3>& x1 = d.corner_barycentric[c0 + i][P];
-          const std::array<double, 3>& x2 = d.corner_barycentric[c0 + i + 1][P];
+          const std::array<double, 3> x2 = d.corner_barycentric(P, poly, c0 + i + 1);
           // 2D chart of the face: the last two barycentric coordinates
           const double ax = x1[1] - x0[1], ay = x1[2] - x0[2];
           const double bx = x2[1] - x0[1], by = x2[2] - x0[2];
           const double px = b[1] - x0[1], py = b[2] - x0[2];
           const double det = ax * by - ay * bx;
+          x1 = x2;
           if(!(std::abs(det) > 0))
             continue;
           const double l1 = (px * by - py * bx) / det, l2 = (ax * py - ay * px) / det;
@@ -587,9 +589,9 @@ private:
           if(score > best) {
             best = score;
             best_face = d.polygon_input_face[poly][1 - P];
-            const std::array<double, 3>& y0 = d.corner_barycentric[c0][1 - P];
-            const std::array<double, 3>& y1 = d.corner_barycentric[c0 + i][1 - P];
-            const std::array<double, 3>& y2 = d.corner_barycentric[c0 + i + 1][1 - P];
+            const std::array<double, 3> y0 = d.corner_barycentric(1 - P, poly, c0);
+            const std::array<double, 3> y1 = d.corner_barycentric(1 - P, poly, c0 + i);
+            const std::array<double, 3> y2 = d.corner_barycentric(1 - P, poly, c0 + i + 1);
             const double w0 = std::max(0.0, l0), w1 = std::max(0.0, l1), w2 = std::max(0.0, l2);
             const double sum = w0 + w1 + w2;
             for(int c = 0; c < 3; ++c)

@@ -89,10 +89,10 @@ extract_overlay_mesh_impl(const Compatible_intrinsic_triangulation_3<TriangleMes
     while(target(h, overlay) != corners[0])
       h = next(h, overlay);
     for(int k = d.polygon_begin(poly); k < d.polygon_end(poly); ++k) {
-      const std::array<std::array<double, 3>, 2>& b = d.corner_barycentric[k];
       for(int s = 0; s < 2; ++s) {
+        const std::array<double, 3> b = d.corner_barycentric(s, poly, k);
         const Face_location loc(cit.triangulation(s).input_face(d.polygon_input_face[poly][s]),
-                                {{FT(b[s][0]), FT(b[s][1]), FT(b[s][2])}});
+                                {{FT(b[0]), FT(b[1]), FT(b[2])}});
         if(s == 0)
           put(corner_on_a, h, loc);
         else

@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -47,6 +48,55 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
+
+/// barycentric weight below which a face point counts as lying on the opposite edge when the
+/// overlay is assembled (a CIT vertex within rounding of an input edge)
+constexpr double overlay_near_edge_weight = 1e-9;
+
+// the parameter of point p on input edge E: exact for its end vertices and its edge points,
+// and the projection for a face point of a face of E within overlay_near_edge_weight of E
+inline std::optional<double>
+parameter_near_input_edge(const Triangulation& I, const Surface_point& p, int E) {
+  if(p.is_edge())
+    return p.element == E ? std::optional<double>(p.t()) : std::nullopt;
+  if(p.is_vertex()) {
+    if(I.source(2 * E) == p.element)
+      return 0.0;
+    if(I.target(2 * E) == p.element)
+      return 1.0;
+    return std::nullopt;
+  }
+  for(int h : {2 * E, 2 * E + 1}) {
+    if(I.face(h) != p.element)
+      continue;
+    const int i = I.index_in_face(h);
+    if(p.coordinates[(i + 2) % 3] > overlay_near_edge_weight)
+      return std::nullopt;
+    const double w_src = p.coordinates[i], w_dst = p.coordinates[(i + 1) % 3];
+    const double t = w_dst / (w_src + w_dst);
+    return (h & 1) ? 1 - t : t;
+  }
+  return std::nullopt;
+}
+
+// barycentric coordinates of p in input face F: exact when p lies in F, else the projection
+// on their common edge of a face point within overlay_near_edge_weight of it
+static bool
+express_in_face(const Triangulation& I, const Surface_point& p, int F, std::array<double, 3>& b) {
+  if(point_in_face(I, p, F, b))
+    return true;
+  if(!p.is_face())
+    return false;
+  for(int h : I.face_halfedges(F)) {
+    if(I.face(h ^ 1) != p.element)
+      continue;
+    const std::optional<double> t = parameter_near_input_edge(I, p, h >> 1);
+    if(!t)
+      continue;
+    return point_in_face(I, Surface_point::edge(h >> 1, *t), F, b);
+  }
+  return false;
+}
 
 /// the result of the overlay construction
 struct Overlay_data
@@ -69,10 +119,6 @@ struct Overlay_data
   // ---------------------------------------------------------------- polygons (CSR)
   std::vector<int> polygon_offsets{0};
   std::vector<int> corner_vertex; ///< per corner: its overlay vertex
-  /// per corner and side: barycentric coordinates in the polygon's input face of that side
-  std::vector<std::array<std::array<double, 3>, 2>> corner_barycentric;
-  /// per corner: position in the layout of the polygon's intrinsic face on A
-  std::vector<Vec2> corner_layout;
   /// per polygon: its input face on A and on B
   std::vector<std::array<int, 2>> polygon_input_face;
   /// per polygon: its face of A's intrinsic mesh
@@ -86,6 +132,20 @@ struct Overlay_data
   /// per side and input edge of that side: the overlay vertices along it, from its source to
   /// its target (CSR)
   std::array<std::vector<int>, 2> edge_image_offsets, edge_image_vertices;
+
+  /// seconds spent tracing and merging events, assembling the faces, building the point
+  /// location and the edge images
+  std::array<double, 4> stage_seconds{{0, 0, 0, 0}};
+
+  /// the two input meshes (owned by the triangulations the overlay was built from)
+  std::array<const Triangulation*, 2> input{{nullptr, nullptr}};
+
+  /// barycentric coordinates of corner k of polygon p in the polygon's input face of `side`
+  std::array<double, 3> corner_barycentric(int side, int p, int k) const {
+    std::array<double, 3> b{{0, 0, 0}};
+    express_in_face(*input[side], location[corner_vertex[k]][side], polygon_input_face[p][side], b);
+    return b;
+  }
 
   int number_of_vertices() const { return int(location.size()); }
   int number_of_polygons() const { return int(polygon_offsets.size()) - 1; }
@@ -117,14 +177,32 @@ public:
   Error_code build(Overlay_data& out, std::string& message) {
     m_out = &out;
     out = Overlay_data();
+    out.input = {{&input(0), &input(1)}};
+    for(int P = 0; P < 2; ++P) {
+      m_stored_chords[P].clear();
+      m_chord_vertices[P].clear();
+    }
     const Triangulation& T = m_sp[0]->intrinsic();
+    auto t0 = std::chrono::steady_clock::now();
+    auto lap = [&t0]() {
+      const auto t1 = std::chrono::steady_clock::now();
+      const double s = std::chrono::duration<double>(t1 - t0).count();
+      t0 = t1;
+      return s;
+    };
     if(!collect_events(message))
       return ERROR_OVERLAY_FAILED;
+    out.stage_seconds[0] = lap();
     for(int f = 0; f < T.faces_capacity(); ++f)
       if(T.face_alive(f) && !build_face(f, message))
         return ERROR_OVERLAY_FAILED;
-    if(!build_point_location(message) || !build_edge_images(message))
+    out.stage_seconds[1] = lap();
+    if(!build_point_location(message))
       return ERROR_OVERLAY_FAILED;
+    out.stage_seconds[2] = lap();
+    if(!build_edge_images(message))
+      return ERROR_OVERLAY_FAILED;
+    out.stage_seconds[3] = lap();
     return OK;
   }
 
@@ -175,55 +253,6 @@ private:
     }
     }
     return null_index;
-  }
-
-  /// barycentric weight below which a face point counts as lying on the opposite edge when the
-  /// overlay is assembled (a CIT vertex within rounding of an input edge)
-  static constexpr double near_edge_weight = 1e-9;
-
-  // the parameter of point p on input edge E: exact for its end vertices and its edge points,
-  // and the projection for a face point of a face of E within near_edge_weight of E
-  static std::optional<double>
-  parameter_near_input_edge(const Triangulation& I, const Surface_point& p, int E) {
-    if(p.is_edge())
-      return p.element == E ? std::optional<double>(p.t()) : std::nullopt;
-    if(p.is_vertex()) {
-      if(I.source(2 * E) == p.element)
-        return 0.0;
-      if(I.target(2 * E) == p.element)
-        return 1.0;
-      return std::nullopt;
-    }
-    for(int h : {2 * E, 2 * E + 1}) {
-      if(I.face(h) != p.element)
-        continue;
-      const int i = I.index_in_face(h);
-      if(p.coordinates[(i + 2) % 3] > near_edge_weight)
-        return std::nullopt;
-      const double w_src = p.coordinates[i], w_dst = p.coordinates[(i + 1) % 3];
-      const double t = w_dst / (w_src + w_dst);
-      return (h & 1) ? 1 - t : t;
-    }
-    return std::nullopt;
-  }
-
-  // barycentric coordinates of p in input face F: exact when p lies in F, else the projection
-  // on their common edge of a face point within near_edge_weight of it
-  static bool
-  express_in_face(const Triangulation& I, const Surface_point& p, int F, std::array<double, 3>& b) {
-    if(Tri::in_face(I, p, F, b))
-      return true;
-    if(!p.is_face())
-      return false;
-    for(int h : I.face_halfedges(F)) {
-      if(I.face(h ^ 1) != p.element)
-        continue;
-      const std::optional<double> t = parameter_near_input_edge(I, p, h >> 1);
-      if(!t)
-        continue;
-      return Tri::in_face(I, Surface_point::edge(h >> 1, *t), F, b);
-    }
-    return false;
   }
 
   // replaces the approximate end of a trace toward a face-point target `dst` by `dst` itself
@@ -439,9 +468,8 @@ private:
   {
     int side;
     int E;
-    int b0, b1;             // border positions, E's parameter grows from b0 to b1
-    double t0, t1;          // parameters at the ends
-    std::vector<int> cross; // crossing nodes along the chord, from b0 to b1
+    int b0, b1;    // border positions, E's parameter grows from b0 to b1
+    double t0, t1; // parameters at the ends
   };
   struct Crossing
   {
@@ -517,10 +545,8 @@ private:
     const int nx = int(m_crossings.size());
     for(int x = 0; x < nx; ++x) {
       Crossing& X = m_crossings[x];
-      Chord& a = m_chords[X.chord_a];
-      Chord& b = m_chords[X.chord_b];
-      a.cross.push_back(x);
-      b.cross.push_back(x);
+      const Chord& a = m_chords[X.chord_a];
+      const Chord& b = m_chords[X.chord_b];
       // position: intersection of the two chords in f's layout on A
       const Vec2 p0 = m_border[a.b0].layout, p1 = m_border[a.b1].layout;
       const Vec2 q0 = m_border[b.b0].layout, q1 = m_border[b.b1].layout;
@@ -542,9 +568,26 @@ private:
       m_out->kind.push_back(Overlay_data::AB_CROSSING);
       m_out->intrinsic_vertex.push_back(-1);
     }
-    // order the crossings along every chord: by nesting of the crossing chords
-    for(Chord& c : m_chords) {
-      if(c.cross.size() < 2)
+    // the crossings of every chord (CSR), ordered along it by the nesting of the crossing chords
+    const int nc = int(m_chords.size());
+    m_cross_offsets.assign(nc + 1, 0);
+    for(const Crossing& X : m_crossings) {
+      ++m_cross_offsets[X.chord_a + 1];
+      ++m_cross_offsets[X.chord_b + 1];
+    }
+    for(int c = 0; c < nc; ++c)
+      m_cross_offsets[c + 1] += m_cross_offsets[c];
+    m_cross_list.resize(2 * std::size_t(nx));
+    m_fill.assign(m_cross_offsets.begin(), m_cross_offsets.end() - 1);
+    for(int x = 0; x < nx; ++x) {
+      m_cross_list[m_fill[m_crossings[x].chord_a]++] = x;
+      m_cross_list[m_fill[m_crossings[x].chord_b]++] = x;
+    }
+    auto cross_begin = [&](int c) { return m_cross_list.begin() + m_cross_offsets[c]; };
+    auto cross_end = [&](int c) { return m_cross_list.begin() + m_cross_offsets[c + 1]; };
+    for(int ci = 0; ci < nc; ++ci) {
+      const Chord& c = m_chords[ci];
+      if(m_cross_offsets[ci + 1] - m_cross_offsets[ci] < 2)
         continue;
       auto key = [&](int x) {
         const Crossing& X = m_crossings[x];
@@ -553,15 +596,16 @@ private:
         const int right = o0_right ? o.b0 : o.b1, left = o0_right ? o.b1 : o.b0;
         return std::make_pair(cyc(right - c.b0, m), cyc(c.b0 - left, m));
       };
-      std::sort(c.cross.begin(), c.cross.end(), [&](int x, int y) { return key(x) < key(y); });
+      std::sort(cross_begin(ci), cross_end(ci), [&](int x, int y) { return key(x) < key(y); });
     }
     // record the chords for the edge images
-    for(const Chord& c : m_chords) {
+    for(int ci = 0; ci < nc; ++ci) {
+      const Chord& c = m_chords[ci];
       std::vector<int>& cv = m_chord_vertices[c.side];
       const int begin = int(cv.size());
       cv.push_back(m_border[c.b0].vertex);
-      for(int x : c.cross)
-        cv.push_back(m_crossings[x].vertex);
+      for(auto it = cross_begin(ci); it != cross_end(ci); ++it)
+        cv.push_back(m_crossings[*it].vertex);
       cv.push_back(m_border[c.b1].vertex);
       m_stored_chords[c.side].push_back(Stored_chord{c.E, c.t0, begin, int(cv.size())});
     }
@@ -578,7 +622,8 @@ private:
     for(int c = 0; c < int(m_chords.size()); ++c) {
       const Chord& C = m_chords[c];
       int prev = C.b0;
-      for(int x : C.cross) {
+      for(auto it = cross_begin(c); it != cross_end(c); ++it) {
+        const int x = *it;
         add_edge(prev, m + x, 2, 3, c, -1);
         prev = m + x;
       }
@@ -591,11 +636,9 @@ private:
     for(int u = 0; u < nn; ++u)
       m_rot_offsets[u + 1] += m_rot_offsets[u];
     m_rot.assign(m_darts.size(), -1);
-    {
-      std::vector<int> fill(m_rot_offsets.begin(), m_rot_offsets.end() - 1);
-      for(int d = 0; d < int(m_darts.size()); ++d)
-        m_rot[fill[m_darts[d].from]++] = d;
-    }
+    m_fill.assign(m_rot_offsets.begin(), m_rot_offsets.end() - 1);
+    for(int d = 0; d < int(m_darts.size()); ++d)
+      m_rot[m_fill[m_darts[d].from]++] = d;
     // the other end of a chord dart leaving border node b
     auto far_end = [&](int d) {
       const Chord& C = m_chords[m_darts[d].chord];
@@ -718,7 +761,7 @@ private:
           else if(m_items[k].dir == -1)
             out = &m_items[k];
         }
-        m_chords.push_back(Chord{P, E, in->b, out->b, in->t, out->t, {}});
+        m_chords.push_back(Chord{P, E, in->b, out->b, in->t, out->t});
       } else if(n_plus + n_minus == 1) {
         const Item* x = nullptr;
         for(std::size_t k = g0; k < g1; ++k)
@@ -744,9 +787,9 @@ private:
         if(!best)
           return bad();
         if(x->dir == +1)
-          m_chords.push_back(Chord{P, E, x->b, best->b, x->t, best->t, {}});
+          m_chords.push_back(Chord{P, E, x->b, best->b, x->t, best->t});
         else
-          m_chords.push_back(Chord{P, E, best->b, x->b, best->t, x->t, {}});
+          m_chords.push_back(Chord{P, E, best->b, x->b, best->t, x->t});
       } else {
         for(std::size_t k = g0; k < g1; ++k) {
           const Item& it = m_items[k];
@@ -754,13 +797,13 @@ private:
             if(k + 1 >= g1 || m_items[k + 1].dir == +1)
               return bad();
             const Item& o = m_items[k + 1];
-            m_chords.push_back(Chord{P, E, it.b, o.b, it.t, o.t, {}});
+            m_chords.push_back(Chord{P, E, it.b, o.b, it.t, o.t});
           } else if(it.dir == -1) {
             if(k == g0 || m_items[k - 1].dir == -1)
               return bad();
             const Item& o = m_items[k - 1];
             if(o.dir == 0)
-              m_chords.push_back(Chord{P, E, o.b, it.b, o.t, it.t, {}});
+              m_chords.push_back(Chord{P, E, o.b, it.b, o.t, it.t});
           }
         }
       }
@@ -834,14 +877,11 @@ private:
     for(int d : m_poly) {
       const int u = m_darts[d].from;
       const int w = u < m ? m_border[u].vertex : m_crossings[u - m].vertex;
-      const Vec2 pos = u < m ? m_border[u].layout : m_crossings[u - m].layout;
-      std::array<std::array<double, 3>, 2> bary;
+      std::array<double, 3> bary;
       for(int P = 0; P < 2; ++P)
-        if(!express_in_face(input(P), out.location[w][P], face[P], bary[P]))
+        if(!express_in_face(input(P), out.location[w][P], face[P], bary))
           return fail(message, "an overlay vertex is not on the input face of its polygon");
       out.corner_vertex.push_back(w);
-      out.corner_barycentric.push_back(bary);
-      out.corner_layout.push_back(pos);
     }
     out.polygon_offsets.push_back(int(out.corner_vertex.size()));
     out.polygon_input_face.push_back(face);
@@ -960,7 +1000,8 @@ private:
   std::vector<Chord> m_chords;
   std::vector<Crossing> m_crossings;
   std::vector<Dart> m_darts;
-  std::vector<int> m_rot_offsets, m_rot, m_pos;
+  std::vector<int> m_rot_offsets, m_rot, m_pos, m_fill;
+  std::vector<int> m_cross_offsets, m_cross_list; // per chord: its crossings, in order
   std::vector<char> m_visited;
   std::vector<int> m_poly;
   std::array<int, 3> m_face_halfedges{{0, 0, 0}};

@@ -263,32 +263,7 @@ public:
   /// expresses point p (vertex, edge or face point of T) as barycentric coordinates of face f
   static bool
   in_face(const Triangulation& T, const Surface_point& p, int f, std::array<double, 3>& b) {
-    const std::array<int, 3> h = T.face_halfedges(f);
-    b = {{0, 0, 0}};
-    switch(p.kind) {
-    case Surface_point::FACE:
-      if(p.element != f)
-        return false;
-      b = p.coordinates;
-      return true;
-    case Surface_point::VERTEX:
-      for(int i = 0; i < 3; ++i)
-        if(T.source(h[i]) == p.element) {
-          b[i] = 1;
-          return true;
-        }
-      return false;
-    case Surface_point::EDGE:
-      for(int i = 0; i < 3; ++i)
-        if((h[i] >> 1) == p.element) {
-          const double t_h = (h[i] & 1) ? 1.0 - p.t() : p.t();
-          b[i] = 1.0 - t_h;
-          b[(i + 1) % 3] = t_h;
-          return true;
-        }
-      return false;
-    }
-    return false;
+    return point_in_face(T, p, f, b);
   }
 
   /// whether two points of the input mesh lie in a common closed face (a vertex is not
