@@ -9,11 +9,17 @@ cit_add_example(signpost_delaunay)
 cit_add_example(cit_map)
 cit_add_example(landmarks_to_map)
 
-# uv_atlas_preview renders PNG files with stb (Debian: libstb-dev); skipped if stb is absent.
+# uv_atlas_preview and texture_transfer render PNG files with stb (Debian: libstb-dev) and are
+# skipped if stb is absent; cit_map then builds without its PNG outputs (CIT_HAVE_STB unset).
 find_path(CIT_STB_INCLUDE_DIR stb/stb_image_write.h)
 if(CIT_STB_INCLUDE_DIR)
-  cit_add_example(uv_atlas_preview)
-  target_include_directories(uv_atlas_preview SYSTEM PRIVATE ${CIT_STB_INCLUDE_DIR})
+  foreach(example uv_atlas_preview texture_transfer)
+    cit_add_example(${example})
+    target_include_directories(${example} SYSTEM PRIVATE ${CIT_STB_INCLUDE_DIR})
+  endforeach()
+  target_include_directories(cit_map SYSTEM PRIVATE ${CIT_STB_INCLUDE_DIR})
+  target_compile_definitions(cit_map PRIVATE CIT_HAVE_STB)
 else()
-  message(STATUS "CIT: stb/stb_image_write.h not found (install libstb-dev): uv_atlas_preview skipped")
+  message(STATUS "CIT: stb/stb_image_write.h not found (install libstb-dev): uv_atlas_preview "
+                 "and texture_transfer skipped, cit_map without --render and checker textures")
 endif()

@@ -1,15 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // cit_map: builds a compatible intrinsic triangulation (CIT) of two closed triangle meshes of
-// equal genus from the images of their vertices on each other, validates it and writes a JSON
-// report. Run `cit_map --help` for the options, the output files and the exit codes.
+// equal genus from the images of their vertices on each other, validates it, writes the overlay
+// (common refinement) with the images of the input edges and a JSON report. Run
+// `cit_map --help` for the options, the output files and the exit codes.
+//
+// Built with CIT_HAVE_STB (stb found by CMake), it can also write checkerboard textures and PNG
+// previews (render_png.h, which must be the first inclusion of the stb headers).
+
+#ifdef CIT_HAVE_STB
+#include "render_png.h"
+#endif
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+#include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
+#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -29,6 +41,7 @@
 #include <iostream>
 #include <limits>
 #include <list>
+#include <map>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -44,6 +57,7 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
 typedef Cit::Face_location Face_location;
 typedef Mesh::Property_map<Mesh::Vertex_index, Face_location> Image_map;
+typedef Mesh::Property_map<Mesh::Halfedge_index, K::Point_2> UV_map;
 typedef std::chrono::steady_clock Clock;
 
 namespace {
@@ -341,6 +355,9 @@ struct Options
   std::size_t demo_faces = 2000;
   std::string out = "cit_out";
   long steps = 0;
+  std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face
+  std::array<std::string, 2> texture;  // --texture-a/-b: "", "checker" or an image file
+  bool render = false;
   bool fix_anchors = false;
   bool quiet = false;
   bool verbose = false;
@@ -358,10 +375,12 @@ void print_help(std::ostream& os) {
 
 Builds a compatible intrinsic triangulation (CIT, Takayama 2022, Sec. 4) of two closed triangle
 meshes A and B of equal genus from the images of their vertices on each other, checks it with
-is_valid() and writes a JSON report.
+is_valid(), writes its overlay (the common refinement of A and B, Sec. 5) as a pair of OBJ files,
+the images of the input edges of each mesh on the other and a JSON report.
 
 inputs (exactly one of the three forms):
-  --mesh-a FILE       mesh A (OFF, OBJ or PLY, read with CGAL::IO::read_polygon_mesh)
+  --mesh-a FILE       mesh A (OFF, OBJ or PLY, read with CGAL::IO::read_polygon_mesh; an OBJ
+                      file with texture coordinates (vt) is read with them, per corner)
   --mesh-b FILE       mesh B (same formats)
   --map-ab FILE       images of A's vertices on B: lines 'src dst w' (0-based vertex indices of
                       A and B, barycentric weight w); 1 line per vertex point, 2 per edge point,
@@ -392,6 +411,16 @@ options:
                       (always on with --landmarks-a/-b: the cones become anchors)
   --steps N           optimizer steps (default 0: build the CIT only). The optimizer is not
                       implemented yet: N > 0 prints a note and behaves like 0.
+  --uv-atlas-a KIND   generate texture coordinates on A (replacing those of its file, if any):
+                      cylindrical, spherical (around a principal axis) or per-face (every face
+                      its own chart, every edge a seam); see uv_atlas.h
+  --uv-atlas-b KIND   the same for B
+  --texture-a IMG     the texture image of A: write DIR/overlay_AonB.mtl with map_Kd IMG
+                      (relative to DIR when possible), so that a viewer shows A's texture on B.
+                      IMG = checker: DIR/checker.png, a 16 x 16 checkerboard (needs stb). A must
+                      have texture coordinates
+  --texture-b IMG     the same for B's texture on A (DIR/overlay_BonA.mtl)
+  --render            write DIR/preview_BonA.png and DIR/preview_AonB.png (needs stb)
   --quiet             print nothing on stdout (errors still go to stderr)
   --verbose           also print the inputs, the vertex-image statistics and the per-stage
                       counters and times of the CIT construction
@@ -399,12 +428,14 @@ options:
 
 output files (in DIR):
   report.json         always written once DIR is accepted, also on failure:
-                        status             "ok" | "cit_failed" | "input_error"
+                        status             "ok" | "cit_failed" | "overlay_failed" | "input_error"
                         message            empty on success, else what went wrong
-                        input.a, input.b   file, vertices, edges, faces, genus = (2 - V + E - F) / 2
+                        input.a, input.b   file, vertices, edges, faces, genus = (2 - V + E - F) / 2,
+                                           texture_coordinates ("file", the atlas kind or null)
                         input.map_ab/ba    file and vertex/edge/face/snapped image counts
                         input.demo         description of the generated pair (--demo only)
-                        options            fix_anchors, steps
+                        options            fix_anchors, steps, uv_atlas_a/b, texture_a/b,
+                                           render
                         initialization     landmark input only: orbifold type, weights, cones
                                            (positions and vertices), chosen automatically,
                                            flipped and collapsed embedding triangles, unlocated
@@ -422,8 +453,32 @@ output files (in DIR):
                         energy.initial     symmetric Dirichlet energy (>= 4, both surfaces scaled to
                                            area 1); null if no CIT was built
                         optimization       null (not implemented yet)
-                        timing_s           generate (--demo), read, build, validate, total
+                        overlay            status ("ok" | "failed"), message, build_s (seconds
+                                           to build the overlay), polygons, vertices, area_a,
+                                           area_b (sums of the polygon areas at the positions on
+                                           A and on B: the areas of A and B); null if no valid
+                                           CIT was built
+                        timing_s           generate (--demo), read, build, validate, overlay
+                                           (building it and writing its files), render
+                                           (--render), total
                         stages             every counter and time of Initialization_statistics
+  overlay_BonA.obj    the overlay polygons at their positions on A (A's input coordinates), with
+                      per-corner texture coordinates (vt) of B carried over through the map when
+                      B has them (seams of B's atlas stay seams); mtllib/usemtl with --texture-b
+  overlay_AonB.obj    the same polygons at their positions on B, with A's texture coordinates.
+                      Both files have the same vertex list and the same polygon list, in the same
+                      order (one polygon per overlay face, counterclockwise), full precision
+  overlay_BonA.mtl, overlay_AonB.mtl, checker.png
+                      with --texture-b, --texture-a, and a texture named checker
+  edges_AonB.ply      the images of A's input edges on B: ASCII PLY, element vertex (double x, y,
+                      z; points shared by polylines are one vertex), element edge (int vertex1,
+                      vertex2), each edge image a polyline of consecutive edges
+  edges_BonA.ply      the images of B's input edges on A
+  preview_BonA.png, preview_AonB.png
+                      with --render: the overlay on A with B's texture (the image of
+                      --texture-b, else a checkerboard; plain grey if B has no texture
+                      coordinates), and on B with A's; two opposite views side by side, looking
+                      along the shortest side of the bounding box, the longest side up
   A.off, B.off, AtoB.txt, BtoA.txt
                       --demo only: the generated meshes and vertex images, so that
                         cit_map --mesh-a DIR/A.off --mesh-b DIR/B.off \
@@ -437,7 +492,8 @@ stderr: errors, naming the file and the line or the element at fault.
 
 exit status:
   0   a valid CIT was built
-  1   the inputs were read but no valid CIT could be built (report.json says why)
+  1   the inputs were read but no valid CIT could be built, or its overlay failed (report.json
+      says why: status "cit_failed" or "overlay_failed")
   2   bad command line, bad input (unreadable or invalid mesh, malformed or inconsistent vertex
       images, genus mismatch), or an output directory that cannot be used
 )";
@@ -525,6 +581,25 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
       error = value(v);
       if(error.empty() && !parse_count(v, o.steps))
         error = "--steps expects a non-negative integer, got '" + v + "'";
+    } else if(arg == "--uv-atlas-a" || arg == "--uv-atlas-b") {
+      std::string& kind = o.uv_atlas[arg == "--uv-atlas-a" ? 0 : 1];
+      error = value(kind);
+      if(error.empty() && kind != "cylindrical" && kind != "spherical" && kind != "per-face")
+        error = "unknown atlas '" + kind + "' for " + arg +
+                " (expected cylindrical, spherical or per-face)";
+    } else if(arg == "--texture-a" || arg == "--texture-b") {
+      std::string& image = o.texture[arg == "--texture-a" ? 0 : 1];
+      error = value(image);
+      std::error_code ec;
+      if(error.empty() && image != "checker") {
+        if(!fs::is_regular_file(image, ec))
+          error = arg + " " + image + ": no such image file";
+        else if(std::any_of(image.begin(), image.end(),
+                            [](unsigned char c) { return std::isspace(c) != 0; }))
+          error = arg + " " + image + ": the path contains whitespace (MTL files cannot hold it)";
+      }
+    } else if(arg == "--render") {
+      o.render = true;
     } else if(arg == "--fix-anchors") {
       o.fix_anchors = true;
     } else if(arg == "--quiet") {
@@ -573,6 +648,15 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
     o.demos = {"genus0", "genus1"};
   if(o.mode != Options::DEMO && o.demo_faces != 2000)
     return "--demo-faces needs --demo";
+#ifndef CIT_HAVE_STB
+  const char* const no_stb = " needs stb, but cit_map was built without it (install libstb-dev "
+                             "and reconfigure with CMake)";
+  if(o.render)
+    return std::string("--render") + no_stb;
+  for(int s = 0; s < 2; ++s)
+    if(o.texture[s] == "checker")
+      return std::string(s == 0 ? "--texture-a" : "--texture-b") + " checker" + no_stb;
+#endif
   return std::string();
 }
 
@@ -635,11 +719,15 @@ struct Pair_inputs
 struct Run_result
 {
   int exit_code = EXIT_OK;
+  std::string status; // the "status" of the report
   Json report;
 };
 
-// Reads a mesh; returns an error message or an empty string.
-std::string read_mesh(const std::string& file, Mesh& mesh) {
+// Reads a mesh; returns an error message or an empty string. An OBJ file with texture
+// coordinates (vt) is read with them, into the halfedge map "h:cit_uv" (`has_uv`); any other
+// file is read with CGAL::IO::read_polygon_mesh.
+std::string read_mesh(const std::string& file, Mesh& mesh, bool& has_uv) {
+  has_uv = false;
   std::error_code ec;
   if(!fs::exists(file, ec))
     return file + ": cannot open file (no such file)";
@@ -654,6 +742,14 @@ std::string read_mesh(const std::string& file, Mesh& mesh) {
     std::ifstream probe(file);
     if(!probe)
       return file + ": cannot open file for reading";
+  }
+  if(ext == ".obj") {
+    UV_map uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:cit_uv").first;
+    std::string error;
+    if(CIT::IO::read_OBJ_with_texture_coordinates(file, mesh, uv, has_uv, error) && has_uv)
+      return std::string();
+    has_uv = false;
+    mesh.clear(); // also removes "h:cit_uv"; read again below as any other file
   }
   if(!CGAL::IO::read_polygon_mesh(file, mesh))
     return file + ": cannot read a polygon mesh (malformed file, or not an oriented 2-manifold "
@@ -699,6 +795,279 @@ std::string fixed(double x, int digits) {
   return os.str();
 }
 
+// ------------------------------------------------------------------------------------ overlay
+
+typedef Mesh::Property_map<Mesh::Vertex_index, K::Point_3> Point_map;
+
+// "BonA" for side 0 (positions on A, texture of B), "AonB" for side 1
+std::string other_on(int side) { return side == 0 ? "BonA" : "AonB"; }
+
+// The texture of one input mesh: its per-corner texture coordinates, if it has any, and the
+// texture image of --texture-a/-b ("" for none, "checker", or an image file).
+struct Side_texture
+{
+  bool has_uv = false;
+  UV_map uv;
+  std::string image;
+};
+
+// Writes the texture atlas `kind` (cylindrical, spherical or per-face) of `mesh` into the
+// halfedge map "h:cit_uv"; returns false if the geometry does not allow it.
+bool make_uv_atlas(Mesh& mesh, const std::string& kind, UV_map& uv) {
+  uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:cit_uv").first;
+  if(kind == "cylindrical")
+    return bool(CIT::compute_cylindrical_uv_atlas(mesh, uv));
+  if(kind == "spherical")
+    return bool(CIT::compute_spherical_uv_atlas(mesh, uv));
+  return CIT::compute_per_face_uv_atlas(mesh, uv);
+}
+
+// how an MTL file in `dir` refers to the texture image `image` ("checker": DIR/checker.png)
+std::string image_reference(const std::string& image, const fs::path& dir) {
+  if(image == "checker")
+    return "checker.png";
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(fs::absolute(image, ec), ec);
+  const fs::path from = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  const fs::path relative = fs::relative(file, from, ec);
+  return (ec || relative.empty() ? file : relative).generic_string();
+}
+
+// area of the planar polygon `f` of `m` at the positions `points`
+double polygon_area(const Mesh& m, Mesh::Face_index f, Point_map points) {
+  const Mesh::Halfedge_index h0 = halfedge(f, m);
+  const K::Point_3& p0 = get(points, target(h0, m));
+  K::Vector_3 sum(0, 0, 0);
+  for(Mesh::Halfedge_index h = next(h0, m); next(h, m) != h0; h = next(h, m))
+    sum = sum + CGAL::cross_product(get(points, target(h, m)) - p0,
+                                    get(points, target(next(h, m), m)) - p0);
+  return 0.5 * std::sqrt(sum.squared_length());
+}
+
+// Writes the images on the other mesh of the input edges of `side` (edge e = e-th of
+// edges(mesh)) to the ASCII PLY file `file`: one vertex per distinct point, each polyline as
+// consecutive edges.
+bool write_edge_images(const Cit& cit,
+                       int side,
+                       const Mesh& mesh,
+                       const std::string& file,
+                       std::string& error) {
+  const Cit::Signpost& other = cit.triangulation(1 - side);
+  std::map<std::array<double, 3>, int> index;
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::pair<int, int>> segments;
+  std::vector<Face_location> image;
+  for(int e = 0; e < int(num_edges(mesh)); ++e) {
+    image.clear();
+    if(cit.edge_image(side, e, std::back_inserter(image)) != CIT::OK) {
+      error = file + ": no image of edge " + std::to_string(e) + ": " + cit.overlay_message();
+      return false;
+    }
+    int previous = -1;
+    for(const Face_location& loc : image) {
+      const std::array<double, 3> p = other.position(other.to_surface_point(loc));
+      const auto inserted = index.emplace(p, int(points.size()));
+      if(inserted.second)
+        points.push_back(p);
+      const int i = inserted.first->second;
+      if(previous >= 0 && previous != i)
+        segments.emplace_back(previous, i);
+      previous = i;
+    }
+  }
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os << std::setprecision(std::numeric_limits<double>::max_digits10);
+  os << "ply\nformat ascii 1.0\ncomment images of the input edges of " << (side == 0 ? "A" : "B")
+     << " on " << (side == 0 ? "B" : "A") << " (cit_map)\nelement vertex " << points.size()
+     << "\nproperty double x\nproperty double y\nproperty double z\nelement edge "
+     << segments.size() << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for(const std::array<double, 3>& p : points)
+    os << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  for(const std::pair<int, int>& s : segments)
+    os << s.first << ' ' << s.second << '\n';
+  if(!write_text_file(file, os.str())) {
+    error = file + ": cannot write file";
+    return false;
+  }
+  return true;
+}
+
+#ifdef CIT_HAVE_STB
+// the checkerboard of DIR/checker.png and of the previews
+cit_render::Texture checker_texture() {
+  cit_render::Texture t;
+  t.kind = cit_render::Texture::CHECKERBOARD;
+  t.squares_per_unit = 16;
+  return t;
+}
+
+// Renders the polygons of `overlay` at `points`, textured with `uv` (if not null) and `image`
+// ("" or "checker": the checkerboard), seen from two opposite sides: along the axis of
+// smallest extent of the bounding box, with the axis of largest extent up.
+bool render_preview(const std::string& file,
+                    const Mesh& overlay,
+                    Point_map points,
+                    const UV_map* uv,
+                    const std::string& image,
+                    std::string& error) {
+  cit_render::Render_mesh rm;
+  std::array<double, 3> lo{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}, hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
+  for(Mesh::Vertex_index v : vertices(overlay)) {
+    const K::Point_3& p = get(points, v);
+    rm.positions.push_back({{p.x(), p.y(), p.z()}});
+    for(int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  for(Mesh::Face_index f : faces(overlay)) {
+    std::vector<int> polygon;
+    std::vector<std::array<double, 2>> corners;
+    for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, overlay), overlay)) {
+      polygon.push_back(int(target(h, overlay)));
+      if(uv)
+        corners.push_back({{get(*uv, h).x(), get(*uv, h).y()}});
+    }
+    rm.polygons.push_back(std::move(polygon));
+    if(uv)
+      rm.uvs.push_back(std::move(corners));
+  }
+  std::array<int, 3> axes{{0, 1, 2}};
+  std::sort(axes.begin(), axes.end(),
+            [&](int i, int j) { return hi[i] - lo[i] < hi[j] - lo[j]; });
+  cit_render::View front, back;
+  front.up = back.up = {{0., 0., 0.}};
+  front.up[axes[2]] = back.up[axes[2]] = 1.;
+  front.direction = back.direction = {{0., 0., 0.}};
+  front.direction[axes[0]] = -1.;
+  back.direction[axes[0]] = 1.;
+  cit_render::Render_options options;
+  options.width = options.height = 600;
+  if(image.empty() || image == "checker") {
+    options.texture = checker_texture();
+  } else {
+    options.texture.kind = cit_render::Texture::IMAGE;
+    options.texture.image_file = image;
+  }
+  return cit_render::render_png_views(file, rm, options, {front, back}, error);
+}
+#endif
+
+// what write_overlay() did
+struct Overlay_summary
+{
+  bool overlay_failed = false; // extract_overlay_mesh() failed (else: `error` is an I/O error)
+  std::string error;           // empty on success
+  std::size_t polygons = 0, vertices = 0;
+  std::array<double, 2> area{{0., 0.}};
+  double seconds_render = -1; // --render only
+};
+
+// Extracts the overlay of a valid CIT and writes its files into `dir` (see --help): the OBJ pair
+// (same vertices and polygons, positions on A and on B, texture coordinates of the other side),
+// their materials, the edge images and, with `render`, the previews.
+Overlay_summary write_overlay(const Cit& cit,
+                              const Mesh& a,
+                              const Mesh& b,
+                              const std::array<Side_texture, 2>& tex,
+                              const fs::path& dir,
+                              bool render) {
+  Overlay_summary r;
+  Mesh overlay;
+  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Face_location>("v:on_a").first;
+  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Face_location>("v:on_b").first;
+  auto corner_a = overlay.add_property_map<Mesh::Halfedge_index, Face_location>("h:on_a").first;
+  auto corner_b = overlay.add_property_map<Mesh::Halfedge_index, Face_location>("h:on_b").first;
+  const CIT::Error_code ec = CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b);
+  if(ec != CIT::OK) {
+    r.overlay_failed = true;
+    r.error = std::string(CIT::get_error_message(ec)) + ": " + cit.overlay_message();
+    return r;
+  }
+  r.polygons = num_faces(overlay);
+  r.vertices = num_vertices(overlay);
+
+  // positions on A (the point map, in A's input coordinates) and on B
+  const Cit::Signpost& tb = cit.triangulation(1);
+  Point_map point_b = overlay.add_property_map<Mesh::Vertex_index, K::Point_3>("v:on_b_point").first;
+  for(Mesh::Vertex_index v : vertices(overlay)) {
+    const std::array<double, 3> p = tb.position(tb.to_surface_point(get(on_b, v)));
+    put(point_b, v, K::Point_3(p[0], p[1], p[2]));
+  }
+  const std::array<Point_map, 2> points{{overlay.points(), point_b}};
+  for(Mesh::Face_index f : faces(overlay))
+    for(int s = 0; s < 2; ++s)
+      r.area[s] += polygon_area(overlay, f, points[s]);
+
+  // uv[s]: the texture coordinates of the other side, per corner (seams stay seams)
+  std::array<UV_map, 2> uv;
+  for(int s = 0; s < 2; ++s) {
+    const int o = 1 - s;
+    if(!tex[o].has_uv)
+      continue;
+    uv[s] = overlay.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv_" + other_on(s)).first;
+    for(Mesh::Halfedge_index h : halfedges(overlay))
+      if(!is_border(h, overlay))
+        put(uv[s], h,
+            o == 0 ? CIT::interpolate_corner(get(corner_a, h), a, tex[0].uv)
+                   : CIT::interpolate_corner(get(corner_b, h), b, tex[1].uv));
+  }
+
+  std::string error;
+  auto fail = [&](const std::string& message) {
+    r.error = message;
+    return r;
+  };
+#ifdef CIT_HAVE_STB
+  if(tex[0].image == "checker" || tex[1].image == "checker")
+    if(!cit_render::write_checkerboard_png((dir / "checker.png").string(), 512, checker_texture(),
+                                           error))
+      return fail((dir / "checker.png").string() + ": " + error);
+#endif
+  for(int s = 0; s < 2; ++s) {
+    const int o = 1 - s;
+    const std::string name = "overlay_" + other_on(s);
+    const std::string obj = (dir / (name + ".obj")).string();
+    if(!tex[o].has_uv) {
+      if(!CIT::IO::write_OBJ_polygons(obj, overlay, points[s], error))
+        return fail(error);
+      continue;
+    }
+    const std::string material = std::string("texture_of_") + (o == 0 ? "A" : "B");
+    std::string mtl;
+    if(!tex[o].image.empty()) {
+      mtl = name + ".mtl";
+      if(!CIT::IO::write_MTL((dir / mtl).string(), material, image_reference(tex[o].image, dir),
+                             error))
+        return fail(error);
+    }
+    if(!CIT::IO::write_OBJ_with_texture_coordinates(obj, overlay, points[s], uv[s], mtl, material,
+                                                    error))
+      return fail(error);
+  }
+  for(int s = 0; s < 2; ++s) {
+    const std::string ply = (dir / (std::string("edges_") + (s == 0 ? "AonB" : "BonA") + ".ply")).string();
+    if(!write_edge_images(cit, s, s == 0 ? a : b, ply, error))
+      return fail(error);
+  }
+#ifdef CIT_HAVE_STB
+  if(render) {
+    const auto t = Clock::now();
+    for(int s = 0; s < 2; ++s) {
+      const std::string png = (dir / ("preview_" + other_on(s) + ".png")).string();
+      if(!render_preview(png, overlay, points[s], tex[1 - s].has_uv ? &uv[s] : nullptr,
+                         tex[1 - s].image, error))
+        return fail(png + ": " + error);
+    }
+    r.seconds_render = seconds_since(t);
+  }
+#else
+  CGAL_USE(render);
+#endif
+  return r;
+}
+
 // Builds the CIT of one pair of inputs and writes `out_dir`/report.json.
 Run_result run_pair(const Pair_inputs& in,
                     const fs::path& out_dir,
@@ -722,11 +1091,17 @@ Run_result run_pair(const Pair_inputs& in,
   const bool fix_anchors = opt.fix_anchors || !in.landmarks_a.empty();
   options["fix_anchors"] = fix_anchors;
   options["steps"] = opt.steps;
+  options["uv_atlas_a"] = opt.uv_atlas[0].empty() ? Json() : Json(opt.uv_atlas[0]);
+  options["uv_atlas_b"] = opt.uv_atlas[1].empty() ? Json() : Json(opt.uv_atlas[1]);
+  options["texture_a"] = opt.texture[0].empty() ? Json() : Json(opt.texture[0]);
+  options["texture_b"] = opt.texture[1].empty() ? Json() : Json(opt.texture[1]);
+  options["render"] = opt.render;
   report["initialization"] = Json();
   report["landmark_error"] = Json();
   report["cit"] = Json();
   report["energy"]["initial"] = Json();
   report["optimization"] = Json();
+  report["overlay"] = Json();
   Json& timing = report["timing_s"];
   timing = Json::object();
   if(in.seconds_generate >= 0)
@@ -734,6 +1109,9 @@ Run_result run_pair(const Pair_inputs& in,
   timing["read"] = Json();
   timing["build"] = Json();
   timing["validate"] = Json();
+  timing["overlay"] = Json();
+  if(opt.render)
+    timing["render"] = Json();
   timing["total"] = Json();
   report["stages"] = Json();
 
@@ -743,6 +1121,7 @@ Run_result run_pair(const Pair_inputs& in,
   // report, summary and exit code of a run that stops here
   auto finish = [&](int exit_code, const std::string& status, const std::string& message) {
     result.exit_code = exit_code;
+    result.status = status;
     report["status"] = status;
     report["message"] = message;
     timing["total"] = seconds_since(t_start) + std::max(0., in.seconds_generate);
@@ -753,7 +1132,7 @@ Run_result run_pair(const Pair_inputs& in,
     if(exit_code == EXIT_BAD_INPUT)
       std::cerr << program << ": error: " << prefix << message << '\n';
     else if(exit_code == EXIT_CIT_FAILED && opt.quiet)
-      std::cerr << program << ": " << prefix << "cit_failed: " << message << '\n';
+      std::cerr << program << ": " << prefix << status << ": " << message << '\n';
     return result;
   };
 
@@ -761,6 +1140,18 @@ Run_result run_pair(const Pair_inputs& in,
     std::vector<std::string> outputs = in.extra_outputs;
     outputs.push_back("report.json");
     std::vector<std::string> inputs = {in.mesh_a, in.mesh_b};
+    for(int s = 0; s < 2; ++s) {
+      outputs.push_back("overlay_" + other_on(s) + ".obj");
+      outputs.push_back(std::string("edges_") + (s == 0 ? "AonB" : "BonA") + ".ply");
+      if(!opt.texture[1 - s].empty())
+        outputs.push_back("overlay_" + other_on(s) + ".mtl");
+      if(opt.render)
+        outputs.push_back("preview_" + other_on(s) + ".png");
+      if(opt.texture[s] == "checker")
+        outputs.push_back("checker.png");
+      else if(!opt.texture[s].empty())
+        inputs.push_back(opt.texture[s]);
+    }
     if(in.landmarks_a.empty()) {
       inputs.push_back(in.map_ab);
       inputs.push_back(in.map_ba);
@@ -775,6 +1166,7 @@ Run_result run_pair(const Pair_inputs& in,
       // nothing may be written: no report
       std::cerr << program << ": error: " << prefix << error << '\n';
       result.exit_code = EXIT_BAD_INPUT;
+      result.status = "input_error";
       report["status"] = "input_error";
       report["message"] = error;
       return result;
@@ -784,17 +1176,49 @@ Run_result run_pair(const Pair_inputs& in,
   // ---- read the meshes and validate them
   auto t = Clock::now();
   Mesh a, b;
+  std::array<Side_texture, 2> tex;
   {
-    std::string error = read_mesh(in.mesh_a, a);
+    std::string error = read_mesh(in.mesh_a, a, tex[0].has_uv);
     if(error.empty())
       input["a"] = mesh_to_json(in.mesh_a, a);
     if(error.empty())
-      error = read_mesh(in.mesh_b, b);
+      error = read_mesh(in.mesh_b, b, tex[1].has_uv);
     if(error.empty())
       input["b"] = mesh_to_json(in.mesh_b, b);
     if(!error.empty()) {
       timing["read"] = seconds_since(t);
       return finish(EXIT_BAD_INPUT, "input_error", error);
+    }
+  }
+  // ---- texture coordinates: from the OBJ file, or generated by --uv-atlas-a/-b
+  for(int s = 0; s < 2; ++s) {
+    Mesh& m = s == 0 ? a : b;
+    const std::string letter = s == 0 ? "a" : "b";
+    Json& source = input[letter]["texture_coordinates"];
+    if(tex[s].has_uv) {
+      tex[s].uv = m.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:cit_uv").first;
+      source = "file";
+    }
+    const std::string& kind = opt.uv_atlas[s];
+    if(!kind.empty()) {
+      if(!make_uv_atlas(m, kind, tex[s].uv)) {
+        timing["read"] = seconds_since(t);
+        return finish(EXIT_BAD_INPUT, "input_error",
+                      "--uv-atlas-" + letter + " " + kind + ": no atlas for " +
+                          (s == 0 ? in.mesh_a : in.mesh_b) +
+                          " (degenerate or non-finite geometry)");
+      }
+      tex[s].has_uv = true;
+      source = kind;
+    }
+    tex[s].image = opt.texture[s];
+    if(!tex[s].image.empty() && !tex[s].has_uv) {
+      timing["read"] = seconds_since(t);
+      return finish(EXIT_BAD_INPUT, "input_error",
+                    "--texture-" + letter + ": " + (s == 0 ? in.mesh_a : in.mesh_b) +
+                        " has no texture coordinates (read an OBJ file with vt lines, or give "
+                        "--uv-atlas-" +
+                        letter + ")");
     }
   }
   Cit cit(a, b);
@@ -1060,12 +1484,46 @@ Run_result run_pair(const Pair_inputs& in,
   }
   const double energy = cit.energy();
   report["energy"]["initial"] = energy;
+
+  // ---- the overlay (paper Sec. 5) and its files
+  t = Clock::now();
+  Json& ov = report["overlay"];
+  ov = Json::object();
+  const CIT::Error_code overlay_ec = cit.overlay_status();
+  ov["build_s"] = cit.overlay_seconds();
+  Overlay_summary summary;
+  if(overlay_ec == CIT::OK) {
+    summary = write_overlay(cit, a, b, tex, out_dir, opt.render);
+  } else {
+    summary.overlay_failed = true;
+    summary.error = std::string(CIT::get_error_message(overlay_ec)) + ": " + cit.overlay_message();
+  }
+  ov["status"] = summary.overlay_failed ? "failed" : "ok";
+  ov["message"] = summary.overlay_failed ? summary.error : std::string();
+  if(summary.seconds_render >= 0)
+    timing["render"] = summary.seconds_render;
+  const double seconds_overlay = seconds_since(t) - std::max(0., summary.seconds_render);
+  timing["overlay"] = seconds_overlay;
+  if(summary.overlay_failed) {
+    const std::string message = "the CIT is valid, but its overlay failed: " + summary.error;
+    if(!opt.quiet)
+      std::cout << prefix << "overlay_failed: " << message << where << '\n';
+    return finish(EXIT_CIT_FAILED, "overlay_failed", message);
+  }
+  ov["polygons"] = summary.polygons;
+  ov["vertices"] = summary.vertices;
+  ov["area_a"] = summary.area[0];
+  ov["area_b"] = summary.area[1];
+  if(!summary.error.empty())
+    return finish(EXIT_BAD_INPUT, "input_error", summary.error);
+
   if(!opt.quiet) {
     std::cout << prefix << "ok: CIT with " << ta.number_of_vertices() << " vertices, "
               << ta.number_of_edges() << " edges, " << ta.number_of_faces() << " faces; energy "
               << fixed(energy, 4) << ", min angle " << fixed(min_angle_deg, 2)
-              << " deg, valid; read " << fixed(seconds_read, 2) << " s, build "
-              << fixed(seconds_build, 2) << " s" << where << '\n';
+              << " deg, valid; overlay " << summary.polygons << " polygons; read "
+              << fixed(seconds_read, 2) << " s, build " << fixed(seconds_build, 2)
+              << " s, overlay " << fixed(seconds_overlay, 2) << " s" << where << '\n';
   }
   return finish(EXIT_OK, "ok", "");
 }
@@ -1189,7 +1647,7 @@ int main(int argc, char** argv) {
     exit_code = std::max(exit_code, r.exit_code);
     if(r.exit_code != EXIT_OK)
       message += (message.empty() ? "" : "; ") + kind + ": " +
-                 (r.exit_code == EXIT_CIT_FAILED ? "cit_failed" : "input_error");
+                 (r.status.empty() ? std::string("input_error") : r.status);
     runs[kind] = r.report;
   }
   summary["status"] = exit_code == EXIT_OK           ? "ok"

@@ -107,7 +107,8 @@ public:
     , m_sp(o.m_sp)
     , m_core(o.m_core)
     , m_input_error(o.m_input_error)
-    , m_message(o.m_message) {
+    , m_message(o.m_message)
+    , m_options(o.m_options) {
     repoint();
     std::lock_guard<std::mutex> lock(o.m_overlay_mutex);
     m_overlay = o.m_overlay;
@@ -119,6 +120,7 @@ public:
     m_core = o.m_core;
     m_input_error = o.m_input_error;
     m_message = o.m_message;
+    m_options = o.m_options;
     repoint();
     if(this != &o) {
       std::scoped_lock lock(m_overlay_mutex, o.m_overlay_mutex);
@@ -143,6 +145,32 @@ public:
   Error_code initialize(const ImageMapA& a_to_b,
                         const ImageMapB& b_to_a,
                         const Initialization_options& options = Initialization_options()) {
+    if(error_code() != OK) {
+      invalidate_overlay();
+      m_message = get_error_message(error_code());
+      return error_code();
+    }
+    // images as surface points of the other input mesh
+    std::array<std::vector<Surface_point>, 2> images;
+    for(int s = 0; s < 2; ++s) {
+      const Signpost& P = m_fresh[s];
+      images[s].resize(P.number_of_original_vertices());
+      for(int i = 0; i < P.number_of_original_vertices(); ++i) {
+        Face_location loc =
+            s == 0 ? get(a_to_b, P.input_vertex(i)) : get(b_to_a, P.input_vertex(i));
+        for(auto& w : loc.second)
+          if(w < options.zero_weight)
+            w = 0;
+        images[s][i] = m_fresh[1 - s].to_surface_point(loc);
+      }
+    }
+    return initialize_from_points(images, options);
+  }
+
+#ifndef DOXYGEN_RUNNING
+  /// `initialize()` from the images as surface points of the other input mesh (index-based)
+  Error_code initialize_from_points(const std::array<std::vector<Surface_point>, 2>& images,
+                                    const Initialization_options& options) {
     typedef std::chrono::steady_clock Clock;
     const auto t_start = Clock::now();
     invalidate_overlay();
@@ -150,6 +178,7 @@ public:
       m_message = get_error_message(error_code());
       return error_code();
     }
+    m_options = options;
     m_sp = m_fresh;
     repoint();
     internal::Cit_core<typename Traits::Layout_kernel>& c = m_core;
@@ -167,19 +196,6 @@ public:
       c.moved[s].assign(c.n[s], 0);
       c.area_scale[s] = 1 / std::sqrt(m_sp[s].total_area());
       m_sp[s].tolerances().flip_min_relative_area = options.flip_min_relative_area;
-    }
-    // images as surface points of the other input mesh
-    std::array<std::vector<Surface_point>, 2> images;
-    for(int s = 0; s < 2; ++s) {
-      images[s].resize(c.n[s]);
-      for(int i = 0; i < c.n[s]; ++i) {
-        Face_location loc =
-            s == 0 ? get(a_to_b, m_sp[0].input_vertex(i)) : get(b_to_a, m_sp[1].input_vertex(i));
-        for(auto& w : loc.second)
-          if(w < options.zero_weight)
-            w = 0;
-        images[s][i] = m_sp[1 - s].to_surface_point(loc);
-      }
     }
     auto t = Clock::now();
     for(int s = 0; s < 2; ++s) {
@@ -265,6 +281,10 @@ public:
     c.stats.seconds_total = c.seconds_since(t_start);
     return OK;
   }
+#endif
+
+  /// returns the options of the last `initialize()`
+  const Initialization_options& initialization_options() const { return m_options; }
 
   /// returns a description of the last failure (empty after a success)
   const std::string& message() const { return m_message; }
@@ -616,6 +636,7 @@ private:
   internal::Cit_core<typename Traits::Layout_kernel> m_core;
   std::array<Error_code, 2> m_input_error{{ERROR_EMPTY_MESH, ERROR_EMPTY_MESH}};
   std::string m_message;
+  Initialization_options m_options;
   mutable std::mutex m_overlay_mutex;
   mutable std::shared_ptr<const Overlay_cache> m_overlay;
 };
