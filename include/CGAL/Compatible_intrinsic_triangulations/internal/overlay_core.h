@@ -98,6 +98,33 @@ express_in_face(const Triangulation& I, const Surface_point& p, int F, std::arra
   return false;
 }
 
+/// the input face containing both points p and q of input mesh I, or null
+inline int
+common_input_face(const Triangulation& I, const Surface_point& p, const Surface_point& q) {
+  std::array<double, 3> b;
+  auto test = [&](int f) { return point_in_face(I, q, f, b); };
+  switch(p.kind) {
+  case Surface_point::FACE:
+    return test(p.element) ? p.element : null_index;
+  case Surface_point::EDGE:
+    for(int h : {2 * p.element, 2 * p.element + 1})
+      if(test(I.face(h)))
+        return I.face(h);
+    return null_index;
+  case Surface_point::VERTEX: {
+    const int h0 = I.vertex_halfedge[p.element];
+    int h = h0;
+    do {
+      if(test(I.face(h)))
+        return I.face(h);
+      h = I.ccw(h);
+    } while(h != h0);
+    return null_index;
+  }
+  }
+  return null_index;
+}
+
 /// the result of the overlay construction
 struct Overlay_data
 {
@@ -229,32 +256,6 @@ private:
 
   const Triangulation& input(int side) const { return m_sp[side]->input(); }
 
-  // the input face containing both points p and q of input mesh I, or null
-  static int common_face(const Triangulation& I, const Surface_point& p, const Surface_point& q) {
-    std::array<double, 3> b;
-    auto test = [&](int f) { return Tri::in_face(I, q, f, b); };
-    switch(p.kind) {
-    case Surface_point::FACE:
-      return test(p.element) ? p.element : null_index;
-    case Surface_point::EDGE:
-      for(int h : {2 * p.element, 2 * p.element + 1})
-        if(test(I.face(h)))
-          return I.face(h);
-      return null_index;
-    case Surface_point::VERTEX: {
-      const int h0 = I.vertex_halfedge[p.element];
-      int h = h0;
-      do {
-        if(test(I.face(h)))
-          return I.face(h);
-        h = I.ccw(h);
-      } while(h != h0);
-      return null_index;
-    }
-    }
-    return null_index;
-  }
-
   // replaces the approximate end of a trace toward a face-point target `dst` by `dst` itself
   static void end_trace_at_face_point(const Triangulation& I,
                                       const Tri& S,
@@ -263,7 +264,7 @@ private:
     const Surface_point end = path.back();
     while(path.size() > 1 && path.back().is_face())
       path.pop_back();
-    if(common_face(I, path.back(), dst) != null_index) {
+    if(common_input_face(I, path.back(), dst) != null_index) {
       path.push_back(dst);
       return;
     }
@@ -274,7 +275,7 @@ private:
       after = end.element;
     else if(path.back().is_edge() && path.size() >= 2) {
       const int E = path.back().element;
-      const int before = common_face(I, path[path.size() - 2], path.back());
+      const int before = common_input_face(I, path[path.size() - 2], path.back());
       after = I.face(2 * E) == before ? I.face(2 * E + 1) : I.face(2 * E);
     }
     if(after == null_index)
@@ -366,7 +367,7 @@ private:
         path_s[s].back() = 1;
         st.gap_face.resize(path.size() - 1);
         for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-          st.gap_face[k] = common_face(I, path[k], path[k + 1]);
+          st.gap_face[k] = common_input_face(I, path[k], path[k + 1]);
           if(st.gap_face[k] == null_index && !st.along)
             return fail(message, "two consecutive points of a traced intrinsic edge share no "
                                  "input face");

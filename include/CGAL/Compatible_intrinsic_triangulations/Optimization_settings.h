@@ -1,0 +1,100 @@
+// Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_OPTIMIZATION_SETTINGS_H
+#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_OPTIMIZATION_SETTINGS_H
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Compatible_intrinsic_triangulations {
+
+/// \ingroup PkgCITRef
+/// describes one accepted step of `Compatible_intrinsic_triangulation_3::optimize()` (row 0 of
+/// a report is the initial state).
+struct Optimization_step
+{
+  int step = 0;                ///< 0 for the initial state, then 1, 2, ...
+  double energy = 0;           ///< the energy after the step
+  double step_size = 0;        ///< the accepted step size `s` (0 for row 0)
+  bool first_order = false;    ///< whether the step was taken in first-order mode
+  double laplacian_weight = 0; ///< `wL` after the step
+  int cit_builds = 0;          ///< CITs built to find this step (line-search trials)
+  double seconds = 0;          ///< time since the start of `optimize()`
+};
+
+/// \ingroup PkgCITRef
+/// holds the knobs of `Compatible_intrinsic_triangulation_3::optimize()` (paper Sec. 6). The
+/// defaults are those of the reference implementation.
+struct Optimization_settings
+{
+  /// the largest number of accepted steps; negative: until converged
+  int max_steps = -1;
+  /// a step lowering the energy by at most this value counts as unsuccessful for the stopping
+  /// rule (it is still accepted): the optimizer switches between second- and first-order mode
+  /// after an unsuccessful step and stops when neither mode makes a successful step
+  double energy_decrease_threshold = 1e-5;
+  /// the Armijo constant of the backtracking line search
+  double armijo = 1e-6;
+  /// the initial weight `wL` of the Laplacian preconditioner (paper Eq. 3)
+  double initial_laplacian_weight = 1e9;
+  /// each second-order step tries `wL * factor^l` for l = -1, 0, 1 and keeps the best
+  double laplacian_weight_factor = 1.2;
+  /// the factor by which the maximum step grows or shrinks while it is searched
+  double max_step_factor = 1.2;
+  /// the factor by which a step is shortened while the Armijo condition fails
+  double backtracking_factor = 0.8;
+  /// negative eigenvalues of the per-face Hessians are replaced by this value
+  double hessian_projection_value = 1e-10;
+  /// an image whose smallest barycentric coordinate falls below this value after a step is
+  /// moved onto the edge (as the reference does when it loads images)
+  double snap_threshold = 0.005;
+  /// the largest number of CITs built in one line search before it gives up
+  int max_line_search_trials = 200;
+  /// called after every accepted step (and with row 0 before the first); returning `false`
+  /// stops the optimization after that step
+  std::function<bool(const Optimization_step&)> callback;
+};
+
+/// \ingroup PkgCITRef
+/// is the outcome of `Compatible_intrinsic_triangulation_3::optimize()`.
+struct Optimization_report
+{
+  /// why the optimization stopped
+  enum Status {
+    CONVERGED,     ///< neither mode found a step lowering the energy by more than the threshold
+    MAX_STEPS,     ///< `Optimization_settings::max_steps` steps were taken
+    CANCELLED,     ///< the callback returned `false`
+    NOT_COMPATIBLE ///< there was no valid CIT to start from
+  };
+  Status status = NOT_COMPATIBLE;
+  int steps = 0;                       ///< accepted steps
+  int mode_switches = 0;               ///< switches between second- and first-order mode
+  int cit_builds = 0;                  ///< CITs built in total
+  double seconds = 0;                  ///< total time
+  std::vector<Optimization_step> rows; ///< row 0: initial state, then one per accepted step
+  std::string message;                 ///< a readable summary
+};
+
+/// \ingroup PkgCITRef
+/// returns a readable name of a status.
+inline const char* to_string(Optimization_report::Status s) {
+  switch(s) {
+  case Optimization_report::CONVERGED:
+    return "converged";
+  case Optimization_report::MAX_STEPS:
+    return "max_steps";
+  case Optimization_report::CANCELLED:
+    return "cancelled";
+  case Optimization_report::NOT_COMPATIBLE:
+    return "not_compatible";
+  }
+  return "unknown";
+}
+
+} // namespace Compatible_intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_OPTIMIZATION_SETTINGS_H

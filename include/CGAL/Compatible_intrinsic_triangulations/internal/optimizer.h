@@ -1,0 +1,504 @@
+// Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_OPTIMIZER_H
+#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_OPTIMIZER_H
+
+// The map optimizer of paper Sec. 6 (second-order steps preconditioned by a connection
+// Laplacian, line search where a step is feasible when a CIT can be built, first-order
+// fallback at local minima). See the manual for the choices where it departs from the
+// reference implementation.
+
+#include <CGAL/Compatible_intrinsic_triangulations/Optimization_settings.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Compatible_intrinsic_triangulations {
+namespace internal {
+
+inline Eigen::Matrix2d rotation_2(double a) {
+  Eigen::Matrix2d R;
+  R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return R;
+}
+
+template <class Cit>
+class Optimizer
+{
+  typedef typename Cit::Traits::Layout_kernel LK;
+  typedef Signpost_core<LK> Tri;
+  typedef std::array<std::vector<Surface_point>, 2> Images;
+  typedef Eigen::SparseMatrix<double> Sparse;
+
+public:
+  Optimizer(Cit& cit, const Optimization_settings& settings)
+    : m_cit(cit)
+    , m_set(settings) {}
+
+  Optimization_report run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&]() {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    Optimization_report report;
+    if(!m_cit.is_compatible()) {
+      report.message = "no valid CIT to optimize";
+      return report;
+    }
+    m_n = {{m_cit.core().n[0], m_cit.core().n[1]}};
+    m_trial.reset(new Cit(m_cit));
+    double wL = m_set.initial_laplacian_weight;
+    bool first_order = false;
+    int successes = 0, successes_before = 1;
+    Optimization_step row0;
+    row0.energy = m_cit.energy();
+    row0.laplacian_weight = wL;
+    report.rows.push_back(row0);
+    if(m_set.callback && !m_set.callback(row0)) {
+      report.status = Optimization_report::CANCELLED;
+      report.seconds = elapsed();
+      return report;
+    }
+    m_smax = -1; // estimated at the first step
+    for(;;) {
+      if(m_set.max_steps >= 0 && report.steps >= m_set.max_steps) {
+        report.status = Optimization_report::MAX_STEPS;
+        break;
+      }
+      const double E0 = m_cit.energy();
+      m_builds = 0;
+      double step_size = 0;
+      const bool accepted = step(first_order, wL, step_size);
+      report.cit_builds += m_builds;
+      if(accepted) {
+        ++report.steps;
+        Optimization_step r;
+        r.step = report.steps;
+        r.energy = m_cit.energy();
+        r.step_size = step_size;
+        r.first_order = first_order;
+        r.laplacian_weight = wL;
+        r.cit_builds = m_builds;
+        r.seconds = elapsed();
+        report.rows.push_back(r);
+        if(m_set.callback && !m_set.callback(r)) {
+          report.status = Optimization_report::CANCELLED;
+          break;
+        }
+      }
+      if(accepted && E0 - m_cit.energy() > m_set.energy_decrease_threshold) {
+        ++successes;
+        continue;
+      }
+      if(successes == 0 && successes_before == 0) {
+        report.status = Optimization_report::CONVERGED;
+        break;
+      }
+      first_order = !first_order;
+      ++report.mode_switches;
+      successes_before = successes;
+      successes = 0;
+      m_smax = -1; // re-estimated for the new mode
+    }
+    report.seconds = elapsed();
+    report.message = std::string(to_string(report.status)) + " after " +
+                     std::to_string(report.steps) + " steps, energy " +
+                     std::to_string(m_cit.energy());
+    return report;
+  }
+
+private:
+  // ---------------------------------------------------------------- variables
+  int dof(int side, int i) const { return 2 * (side == 0 ? i : m_n[0] + i); }
+
+  // the images of the input vertices, from the current CIT
+  Images images(const Cit& c) const {
+    Images x;
+    for(int s = 0; s < 2; ++s) {
+      x[s].resize(m_n[s]);
+      for(int i = 0; i < m_n[s]; ++i)
+        x[s][i] = c.core().tri[1 - s].location(c.corresponding_vertex(s, i));
+    }
+    return x;
+  }
+
+  // the input face of Q in which the barycentric variables of image p live
+  static int variable_face(const Triangulation& I, const Surface_point& p) {
+    if(p.is_face())
+      return p.element;
+    if(p.is_edge())
+      return I.face(2 * p.element);
+    return null_index;
+  }
+
+  // ---------------------------------------------------------------- preconditioner
+  // rotation of tangent frames from face F to face G of I across their common edge
+  static bool cross_edge(const Tri& S, int F, int G, Eigen::Matrix2d& T) {
+    const int E = S.shared_input_edge(F, G);
+    if(E == null_index)
+      return false;
+    T = rotation_2(S.edge_to_face_angle(E, G, S.face_to_edge_angle(F, E, 0.0))) * T;
+    return true;
+  }
+  // from face F to face G around input vertex w, both ways, averaged
+  static bool around_vertex(const Tri& S, int w, int F, int G, Eigen::Matrix2d& T) {
+    const Triangulation& I = S.input();
+    const int h0 = I.vertex_halfedge[w];
+    int start = null_index;
+    int h = h0;
+    do {
+      if(I.face(h) == F)
+        start = h;
+      h = I.ccw(h);
+    } while(h != h0);
+    if(start == null_index)
+      return false;
+    Eigen::Matrix2d Tccw = Eigen::Matrix2d::Identity(), Tcw = Eigen::Matrix2d::Identity();
+    h = start;
+    for(int guard = 0; I.face(h) != G; ++guard) {
+      const int n = I.ccw(h);
+      if(guard > 1000 || !cross_edge(S, I.face(h), I.face(n), Tccw))
+        return false;
+      h = n;
+    }
+    h = start;
+    for(int guard = 0; I.face(h) != G; ++guard) {
+      const int n = I.cw(h);
+      if(guard > 1000 || !cross_edge(S, I.face(h), I.face(n), Tcw))
+        return false;
+      h = n;
+    }
+    T = 0.5 * (Tccw + Tcw) * T;
+    return true;
+  }
+  // tangent transport from face F_start to face F_end along a polyline of points of I
+  static Eigen::Matrix2d transport_along(
+      const Tri& S, const std::vector<Surface_point>& pts, int F_start, int F_end, bool& ok) {
+    const Triangulation& I = S.input();
+    Eigen::Matrix2d T = Eigen::Matrix2d::Identity();
+    ok = true;
+    int cur = F_start;
+    auto go = [&](const Surface_point& at, int G) {
+      if(G == cur)
+        return;
+      if(!cross_edge(S, cur, G, T) && !(at.is_vertex() && around_vertex(S, at.element, cur, G, T)))
+        ok = false;
+      cur = G;
+    };
+    for(std::size_t k = 0; k + 1 < pts.size() && ok; ++k) {
+      const int G = common_input_face(I, pts[k], pts[k + 1]);
+      if(G == null_index) {
+        ok = false;
+        break;
+      }
+      go(pts[k], G);
+    }
+    if(ok)
+      go(pts.back(), F_end);
+    return T;
+  }
+
+  // S (metric), M (mass) and the preconditioner P = (S L)^T M (S L) + D of the current CIT
+  void build_preconditioner(const Map_derivatives& D, const Images& x) {
+    const int N = D.size();
+    const Overlay_data& ov = m_cit.overlay().data;
+    const bool have_images = m_cit.overlay_status() == OK;
+    std::vector<Eigen::Triplet<double>> Lt, St, Mt;
+    m_S.assign(m_n[0] + m_n[1], Eigen::Matrix2d::Zero());
+    m_S_unscaled = m_S;
+    for(int s = 0; s < 2; ++s) {
+      const Tri& Q = m_cit.core().tri[1 - s];
+      const Triangulation& IQ = Q.input();
+      const Triangulation& IP = m_cit.core().tri[s].input();
+      const double scale_q = m_cit.core().area_scale[1 - s];
+      const double scale_p = m_cit.core().area_scale[s];
+      // mass: one third of the incident input face areas of the source model
+      std::vector<double> mass(m_n[s], 0);
+      for(int f = 0; f < IP.faces_capacity(); ++f)
+        if(IP.face_alive(f))
+          for(int v : IP.face_vertices(f))
+            mass[v] += IP.face_area(f) * scale_p * scale_p / 3;
+      for(int i = 0; i < m_n[s]; ++i) {
+        const int k = s == 0 ? i : m_n[0] + i;
+        const int r = dof(s, i);
+        if(D.fixed[k]) {
+          Mt.emplace_back(r, r, 0.0);
+          continue;
+        }
+        const int F = variable_face(IQ, x[s][i]);
+        m_S_unscaled[k] = barycentric_to_tangent(IQ, F, 1.0);
+        m_S[k] = scale_q * m_S_unscaled[k];
+        for(int a = 0; a < 2; ++a) {
+          for(int b = 0; b < 2; ++b)
+            St.emplace_back(r + a, r + b, m_S[k](a, b));
+          Mt.emplace_back(r + a, r + a, mass[i]);
+        }
+      }
+      if(!have_images)
+        continue;
+      // connection Laplacian over the input edges of P, transported along their images on Q
+      std::vector<Surface_point> pts;
+      for(int E = 0; E < IP.edges_capacity(); ++E) {
+        if(!IP.edge_alive(E))
+          continue;
+        const int i = IP.source(2 * E), j = IP.target(2 * E);
+        const int ki = s == 0 ? i : m_n[0] + i, kj = s == 0 ? j : m_n[0] + j;
+        if(D.fixed[ki] || D.fixed[kj])
+          continue;
+        pts.clear();
+        for(int q = ov.edge_image_offsets[s][E]; q < ov.edge_image_offsets[s][E + 1]; ++q)
+          pts.push_back(ov.location[ov.edge_image_vertices[s][q]][1 - s]);
+        bool ok = false;
+        const Eigen::Matrix2d R =
+            transport_along(Q, pts, variable_face(IQ, x[s][i]), variable_face(IQ, x[s][j]), ok);
+        if(!ok)
+          ++m_transport_failures;
+        // barycentric transport from i's frame to j's
+        const Eigen::Matrix2d t = m_S_unscaled[kj].inverse() * R * m_S_unscaled[ki];
+        const Eigen::Matrix2d ti = t.inverse();
+        const double w = IP.edge_cotan_weight(E);
+        const int ri = dof(s, i), rj = dof(s, j);
+        for(int a = 0; a < 2; ++a)
+          for(int b = 0; b < 2; ++b) {
+            if(a == b) {
+              Lt.emplace_back(ri + a, ri + b, -w);
+              Lt.emplace_back(rj + a, rj + b, -w);
+            }
+            Lt.emplace_back(ri + a, rj + b, w * ti(a, b));
+            Lt.emplace_back(rj + a, ri + b, w * t(a, b));
+          }
+      }
+    }
+    Sparse L(N, N), Sm(N, N), M(N, N);
+    L.setFromTriplets(Lt.begin(), Lt.end());
+    Sm.setFromTriplets(St.begin(), St.end());
+    M.setFromTriplets(Mt.begin(), Mt.end());
+    const Sparse SL = Sm * L;
+    m_P = Sparse(SL.transpose()) * M * SL;
+    std::vector<Eigen::Triplet<double>> Dt;
+    for(int k = 0; k < m_n[0] + m_n[1]; ++k)
+      if(D.fixed[k]) {
+        Dt.emplace_back(2 * k, 2 * k, 1.0);
+        Dt.emplace_back(2 * k + 1, 2 * k + 1, 1.0);
+      }
+    Sparse Dm(N, N);
+    Dm.setFromTriplets(Dt.begin(), Dt.end());
+    m_P += Dm;
+    m_P.makeCompressed();
+  }
+
+  // ---------------------------------------------------------------- displacement and trials
+  // the images moved by s * d; false if an image would land on an input vertex
+  bool displace(const Images& x, const Eigen::VectorXd& d, double s, Images& out) const {
+    out = x;
+    for(int side = 0; side < 2; ++side) {
+      const Tri& Q = m_cit.core().tri[1 - side];
+      const Triangulation& I = Q.input();
+      for(int i = 0; i < m_n[side]; ++i) {
+        const int k = side == 0 ? i : m_n[0] + i;
+        if(m_fixed[k])
+          continue;
+        const int r = dof(side, i);
+        const Eigen::Vector2d v = m_S_unscaled[k] * (s * Eigen::Vector2d(d[r], d[r + 1]));
+        const double len = v.norm();
+        if(!(len > 0))
+          continue;
+        const Surface_point& p = x[side][i];
+        double angle = std::atan2(v[1], v[0]);
+        if(p.is_edge())
+          angle = Q.face_to_edge_angle(I.face(2 * p.element), p.element, angle);
+        Surface_point q = Q.trace_on_input(p, angle, len).end;
+        if(q.is_face()) {
+          // snap near-edge images onto the edge, as the reference does
+          int smallest = 0;
+          for(int c = 1; c < 3; ++c)
+            if(q.coordinates[c] < q.coordinates[smallest])
+              smallest = c;
+          if(q.coordinates[smallest] < m_set.snap_threshold) {
+            q.coordinates[smallest] = 0;
+            const double sum = q.coordinates[0] + q.coordinates[1] + q.coordinates[2];
+            for(double& c : q.coordinates)
+              c /= sum;
+          }
+        }
+        q = Tri::reduce(I, q);
+        if(q.is_vertex() || !q.is_finite())
+          return false;
+        out[side][i] = q;
+      }
+    }
+    return true;
+  }
+
+  // builds the CIT of x + s d into m_trial; returns its energy (infinity if infeasible)
+  double trial(const Images& x, const Eigen::VectorXd& d, double s) {
+    Images y;
+    if(!displace(x, d, s, y))
+      return std::numeric_limits<double>::infinity();
+    ++m_builds;
+    if(m_trial->initialize_from_points(y, m_cit.initialization_options()) != OK)
+      return std::numeric_limits<double>::infinity();
+    return m_trial->energy();
+  }
+
+  double max_tangent_length(const Eigen::VectorXd& d) const {
+    double m = 0;
+    for(int k = 0; k < m_n[0] + m_n[1]; ++k)
+      if(!m_fixed[k])
+        m = std::max(m, (m_S[k] * Eigen::Vector2d(d[2 * k], d[2 * k + 1])).norm());
+    return m;
+  }
+
+  // line search along d: the largest feasible step from m_smax up or down, then Armijo
+  // backtracking; on success `best` holds the new CIT
+  bool line_search(const Images& x,
+                   const Eigen::VectorXd& d,
+                   double slope,
+                   double E0,
+                   std::unique_ptr<Cit>& best,
+                   double& best_s,
+                   double& best_E) {
+    const double factor = m_set.max_step_factor;
+    double s = m_smax;
+    double E = trial(x, d, s);
+    std::unique_ptr<Cit> at_max;
+    double E_max = E;
+    int budget = m_set.max_line_search_trials;
+    if(std::isfinite(E)) { // up
+      at_max.reset(new Cit(*m_trial));
+      while(--budget > 0) {
+        const double E2 = trial(x, d, s * factor);
+        if(!std::isfinite(E2))
+          break;
+        s *= factor;
+        E_max = E2;
+        at_max.reset(new Cit(*m_trial));
+      }
+    } else { // down
+      while(--budget > 0 && !std::isfinite(E)) {
+        s /= factor;
+        if(s * d.norm() < 1e-30)
+          return false;
+        E = trial(x, d, s);
+      }
+      if(!std::isfinite(E))
+        return false;
+      E_max = E;
+      at_max.reset(new Cit(*m_trial));
+    }
+    m_smax = s;
+    // Armijo backtracking; the first trial is the one at the maximum step, already built
+    double prev_E = std::numeric_limits<double>::quiet_NaN();
+    E = E_max;
+    for(; budget > 0; --budget) {
+      if(std::isfinite(E) && E < E0 + m_set.armijo * s * slope) {
+        best = at_max ? std::move(at_max) : std::unique_ptr<Cit>(new Cit(*m_trial));
+        best_s = s;
+        best_E = E;
+        return true;
+      }
+      if(std::isfinite(E) && E == prev_E)
+        return false; // no change any more
+      if(std::isfinite(E))
+        prev_E = E;
+      s *= m_set.backtracking_factor;
+      if(s * d.norm() < 1e-30)
+        return false;
+      at_max.reset();
+      E = trial(x, d, s);
+    }
+    return false;
+  }
+
+  // one step; on success m_cit holds the new CIT
+  bool step(bool first_order, double& wL, double& step_size) {
+    Map_derivatives D;
+    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D);
+    m_fixed = D.fixed;
+    const Images x = images(m_cit);
+    build_preconditioner(D, x);
+    const double E0 = m_cit.energy();
+    const Eigen::VectorXd& g = D.gradient;
+
+    std::vector<int> ls;
+    if(first_order || wL == 0)
+      ls = {0};
+    else
+      ls = {-1, 0, 1};
+    Eigen::SimplicialLDLT<Sparse> solver;
+    if(!first_order) {
+      const Sparse pattern = D.hessian + m_P;
+      solver.analyzePattern(pattern);
+    }
+    std::unique_ptr<Cit> best;
+    double best_E = std::numeric_limits<double>::infinity(), best_s = 0;
+    int best_l = 0;
+    for(int l : ls) {
+      Eigen::VectorXd d;
+      if(first_order) {
+        d = -g;
+      } else {
+        const Sparse K = D.hessian + (wL * std::pow(m_set.laplacian_weight_factor, l)) * m_P;
+        solver.factorize(K);
+        if(solver.info() != Eigen::Success)
+          continue;
+        d = solver.solve(-g);
+        if(solver.info() != Eigen::Success || !d.allFinite())
+          continue;
+      }
+      for(int k = 0; k < m_n[0] + m_n[1]; ++k)
+        if(m_fixed[k])
+          d[2 * k] = d[2 * k + 1] = 0;
+      const double slope = g.dot(d);
+      if(!(slope < 0))
+        continue;
+      if(m_smax <= 0) {
+        const double m = max_tangent_length(d);
+        m_smax = m > 0 ? 0.01 / m : 1;
+      }
+      std::unique_ptr<Cit> cand;
+      double s = 0, E = 0;
+      if(line_search(x, d, slope, E0, cand, s, E) && E < best_E) {
+        best = std::move(cand);
+        best_E = E;
+        best_s = s;
+        best_l = l;
+      }
+    }
+    if(!best)
+      return false;
+    m_cit = *best;
+    step_size = best_s;
+    if(!first_order)
+      wL *= std::pow(m_set.laplacian_weight_factor, best_l);
+    return true;
+  }
+
+  Cit& m_cit;
+  const Optimization_settings& m_set;
+  std::unique_ptr<Cit> m_trial;
+  std::array<int, 2> m_n{{0, 0}};
+  std::vector<char> m_fixed;
+  std::vector<Eigen::Matrix2d> m_S, m_S_unscaled; // per input vertex (A then B)
+  Sparse m_P;
+  double m_smax = -1;
+  int m_builds = 0;
+  int m_transport_failures = 0;
+};
+
+} // namespace internal
+} // namespace Compatible_intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_OPTIMIZER_H

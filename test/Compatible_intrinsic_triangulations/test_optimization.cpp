@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Derivatives of the map energy and the optimizer (paper Sec. 6).
+#include "test_utils.h"
+
+#include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
+#include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
+#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
+
+#include <Eigen/Eigenvalues>
+
+using namespace cit_test;
+typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
+typedef Cit::Face_location Loc;
+
+namespace {
+
+struct Pair
+{
+  Mesh a, b;
+  Mesh::Property_map<Mesh::Vertex_index, Loc> a_img, b_img;
+  Pair() {
+    a_img = a.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
+    b_img = b.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
+  }
+};
+
+bool load_vase(Pair& p) {
+  if(!load_shared_mesh("vase/A-orig-refined.obj", p.a) ||
+     !load_shared_mesh("vase/B-orig-refined.obj", p.b))
+    return false;
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok);
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok);
+  return true;
+}
+
+// the energy of the faces around vertex v of `side` (the only ones that change when v moves)
+double star_energy(const Cit& c, int side, int v) {
+  const auto& core = c.core();
+  const auto& T = core.tri[side].intrinsic();
+  double e = 0;
+  const int h0 = T.vertex_halfedge[v];
+  int h = h0;
+  do {
+    const int ha = side == 0 ? h : core.partner_halfedge(1, h);
+    e += core.face_energy(core.tri[0].intrinsic(), ha, core.tri[1].intrinsic(),
+                          core.partner_halfedge(0, ha));
+    h = T.ccw(h);
+  } while(h != h0);
+  return e;
+}
+
+// moves inserted vertex v of `side` by a small step inside one of its intrinsic faces (fixed
+// connectivity) and returns the change of the variables (in the input face of its image) and
+// the new energy; false if the move left the input face or was refused
+bool move_vertex(const Cit& cit,
+                 int side,
+                 int v,
+                 double eps,
+                 double turn,
+                 std::array<double, 2>& dl,
+                 double& energy) {
+  Cit c = cit;
+  auto& S = c.core().tri[side];
+  const auto& T = S.intrinsic();
+  const Surface_point before = S.location(v);
+  if(!before.is_face())
+    return false;
+  const int h = T.vertex_halfedge[v];
+  const int f = T.face(h);
+  const auto L = T.face_layout(f);
+  const int i = T.index_in_face(h);
+  const auto p = L[i], q = L[(i + 1) % 3], r = L[(i + 2) % 3];
+  // a direction inside the corner at v: between the two edges, turned by `turn` in (0, 1)
+  const double a0 = std::atan2(q.y - p.y, q.x - p.x);
+  double a1 = std::atan2(r.y - p.y, r.x - p.x);
+  while(a1 < a0)
+    a1 += 2 * CGAL_PI;
+  const double a = a0 + turn * (a1 - a0);
+  const double len = eps * std::min((q - p).norm(), (r - p).norm());
+  const CIT::internal::Vec2 x = p + CIT::internal::Vec2::polar(len, a);
+  // barycentric coordinates of x in the layout
+  const double det = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  const double wq = ((x.x - p.x) * (r.y - p.y) - (x.y - p.y) * (r.x - p.x)) / det;
+  const double wr = ((q.x - p.x) * (x.y - p.y) - (q.y - p.y) * (x.x - p.x)) / det;
+  std::array<double, 3> b{{0, 0, 0}};
+  b[i] = 1 - wq - wr;
+  b[(i + 1) % 3] = wq;
+  b[(i + 2) % 3] = wr;
+  if(S.relocate(v, Surface_point::face(f, b[0], b[1], b[2]), false) != CIT::OK)
+    return false;
+  const Surface_point after = S.location(v);
+  if(!after.is_face() || after.element != before.element)
+    return false;
+  dl = {
+      {after.coordinates[0] - before.coordinates[0], after.coordinates[1] - before.coordinates[1]}};
+  energy = star_energy(c, side, v);
+  return true;
+}
+
+void check_gradient(const Cit& cit, const char* name) {
+  CIT::internal::Map_derivatives d;
+  CIT::internal::compute_map_derivatives(cit.core(), 1e-10, d);
+  INFO(name);
+  REQUIRE(d.energy == Approx(cit.energy()).epsilon(1e-12));
+  REQUIRE(d.gradient.allFinite());
+  // the assembled Hessian is symmetric and PSD
+  const Eigen::SparseMatrix<double> asym =
+      d.hessian - Eigen::SparseMatrix<double>(d.hessian.transpose());
+  REQUIRE(asym.norm() <= 1e-12 * d.hessian.norm());
+  // central differences through relocation of single vertices (fixed connectivity)
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(0.2, 0.8);
+  int checked = 0;
+  double worst = 0;
+  for(int side = 0; side < 2 && checked < 200; ++side) {
+    const auto& T = cit.triangulation(side);
+    for(int v = T.number_of_original_vertices();
+        v < T.vertex_capacity() && checked < 100 * (side + 1); ++v)
+    {
+      if(!T.is_vertex_alive(v))
+        continue;
+      bool moves = false;
+      const int k = CIT::internal::variable_vertex(cit.core(), side, v, moves);
+      if(k < 0 || !moves)
+        continue;
+      const double turn = u(gen);
+      std::array<double, 2> dp, dm;
+      double ep, em;
+      // one-sided second-order difference: 4 E(h) - E(2h) - 3 E(0) = 2 g h + O(h^3)
+      const double e0 = star_energy(cit, side, v);
+      if(!move_vertex(cit, side, v, 1e-6, turn, dp, ep) ||
+         !move_vertex(cit, side, v, 2e-6, turn, dm, em))
+        continue;
+      const double fd = (4 * ep - em - 3 * e0) / 2; // = g . dp + O(h^3)
+      const double pred = d.gradient[2 * k] * dp[0] + d.gradient[2 * k + 1] * dp[1];
+      const double scale = std::abs(d.gradient[2 * k]) * std::abs(dp[0]) +
+                           std::abs(d.gradient[2 * k + 1]) * std::abs(dp[1]);
+      if(scale < 1e-12)
+        continue;
+      worst = std::max(worst, std::abs(fd - pred) / scale);
+      ++checked;
+    }
+  }
+  WARN(name << ": gradient vs relocation differences on " << checked
+            << " vertices, worst relative error " << worst);
+  REQUIRE(checked > 20);
+  REQUIRE(worst < 1e-6);
+}
+
+} // namespace
+
+TEST_CASE("energy gradient of generated pairs", "[optimization]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 1500;
+  Pair p;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  check_gradient(cit, "genus 1");
+}
+
+TEST_CASE("energy gradient of the vase", "[optimization][data]") {
+  Pair p;
+  if(!load_vase(p))
+    return;
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  check_gradient(cit, "vase");
+}
+
+namespace {
+
+// runs the optimizer and checks what every run must satisfy
+CIT::Optimization_report
+run_optimizer(Cit& cit, const CIT::Optimization_settings& s, const Pair& p) {
+  std::vector<double> energies;
+  CIT::Optimization_settings settings = s;
+  settings.callback = [&](const CIT::Optimization_step& r) {
+    energies.push_back(r.energy);
+    return true;
+  };
+  const CIT::Optimization_report report = cit.optimize(settings);
+  INFO(report.message);
+  REQUIRE(cit.is_compatible());
+  REQUIRE(report.rows.size() == std::size_t(report.steps) + 1);
+  REQUIRE(energies.size() == report.rows.size());
+  // the energy never increases across accepted steps, and the CIT stays valid
+  for(std::size_t k = 1; k < energies.size(); ++k)
+    REQUIRE(energies[k] <= energies[k - 1]);
+  REQUIRE(cit.energy() == Approx(energies.back()).epsilon(1e-12));
+  std::ostringstream os;
+  (void)p;
+  require_valid(cit.triangulation(0));
+  require_valid(cit.triangulation(1));
+  REQUIRE(cit.core().maps_consistent());
+  return report;
+}
+
+} // namespace
+
+TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 800;
+  Pair p;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  const double E0 = cit.energy();
+  CIT::Optimization_settings s;
+  s.max_steps = 10;
+  const CIT::Optimization_report r = run_optimizer(cit, s, p);
+  WARN("genus 1 demo: energy " << E0 << " -> " << cit.energy() << " in " << r.steps << " steps, "
+                               << r.cit_builds << " CIT builds, " << r.seconds << " s, status "
+                               << CIT::to_string(r.status));
+  REQUIRE(r.steps > 0);
+  REQUIRE(cit.energy() < E0);
+}
+
+TEST_CASE("anchors stay fixed during optimization", "[optimization]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 800;
+  o.equal_vertex_counts = true;
+  o.offset_parameters = false;
+  Pair p;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  CIT::Initialization_options io;
+  io.fix_anchors = true;
+  REQUIRE(cit.initialize(p.a_img, p.b_img, io) == CIT::OK);
+  std::vector<int> anchors;
+  for(int v = 0; v < cit.triangulation(0).number_of_original_vertices(); ++v)
+    if(cit.vertex_kind(0, v) == Cit::ANCHOR)
+      anchors.push_back(v);
+  REQUIRE(!anchors.empty());
+  CIT::Optimization_settings s;
+  s.max_steps = 5;
+  const double E0 = cit.energy();
+  run_optimizer(cit, s, p);
+  REQUIRE(cit.energy() <= E0);
+  for(int v : anchors) {
+    REQUIRE(cit.vertex_kind(0, v) == Cit::ANCHOR);
+    const Surface_point q = cit.triangulation(1).location(cit.corresponding_vertex(0, v));
+    REQUIRE(q.is_vertex());
+  }
+}
