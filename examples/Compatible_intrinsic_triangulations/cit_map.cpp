@@ -468,10 +468,10 @@ output files (in DIR):
   overlay_AonB.obj    the same polygons at their positions on B, with A's texture coordinates.
                       Both files have the same vertex list and the same polygon list, in the same
                       order (one polygon per overlay face, counterclockwise), full precision
-  overlay_BonA.mtl, overlay_AonB.mtl, checker.png
-                      with --texture-b, --texture-a, and a texture named checker
+  overlay_BonA.mtl    with --texture-b (overlay_AonB.mtl with --texture-a): the material with
+                      the texture image; checker.png with the texture 'checker'
   edges_AonB.ply      the images of A's input edges on B: ASCII PLY, element vertex (double x, y,
-                      z; points shared by polylines are one vertex), element edge (int vertex1,
+                      z; polylines share the vertices of equal positions), element edge (int vertex1,
                       vertex2), each edge image a polyline of consecutive edges
   edges_BonA.ply      the images of B's input edges on A
   preview_BonA.png, preview_AonB.png
@@ -847,11 +847,8 @@ double polygon_area(const Mesh& m, Mesh::Face_index f, Point_map points) {
 // Writes the images on the other mesh of the input edges of `side` (edge e = e-th of
 // edges(mesh)) to the ASCII PLY file `file`: one vertex per distinct point, each polyline as
 // consecutive edges.
-bool write_edge_images(const Cit& cit,
-                       int side,
-                       const Mesh& mesh,
-                       const std::string& file,
-                       std::string& error) {
+bool write_edge_images(
+    const Cit& cit, int side, const Mesh& mesh, const std::string& file, std::string& error) {
   const Cit::Signpost& other = cit.triangulation(1 - side);
   std::map<std::array<double, 3>, int> index;
   std::vector<std::array<double, 3>> points;
@@ -934,8 +931,7 @@ bool render_preview(const std::string& file,
       rm.uvs.push_back(std::move(corners));
   }
   std::array<int, 3> axes{{0, 1, 2}};
-  std::sort(axes.begin(), axes.end(),
-            [&](int i, int j) { return hi[i] - lo[i] < hi[j] - lo[j]; });
+  std::sort(axes.begin(), axes.end(), [&](int i, int j) { return hi[i] - lo[i] < hi[j] - lo[j]; });
   cit_render::View front, back;
   front.up = back.up = {{0., 0., 0.}};
   front.up[axes[2]] = back.up[axes[2]] = 1.;
@@ -979,7 +975,8 @@ Overlay_summary write_overlay(const Cit& cit,
   auto on_b = overlay.add_property_map<Mesh::Vertex_index, Face_location>("v:on_b").first;
   auto corner_a = overlay.add_property_map<Mesh::Halfedge_index, Face_location>("h:on_a").first;
   auto corner_b = overlay.add_property_map<Mesh::Halfedge_index, Face_location>("h:on_b").first;
-  const CIT::Error_code ec = CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b);
+  const CIT::Error_code ec =
+      CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b);
   if(ec != CIT::OK) {
     r.overlay_failed = true;
     r.error = std::string(CIT::get_error_message(ec)) + ": " + cit.overlay_message();
@@ -990,7 +987,8 @@ Overlay_summary write_overlay(const Cit& cit,
 
   // positions on A (the point map, in A's input coordinates) and on B
   const Cit::Signpost& tb = cit.triangulation(1);
-  Point_map point_b = overlay.add_property_map<Mesh::Vertex_index, K::Point_3>("v:on_b_point").first;
+  Point_map point_b =
+      overlay.add_property_map<Mesh::Vertex_index, K::Point_3>("v:on_b_point").first;
   for(Mesh::Vertex_index v : vertices(overlay)) {
     const std::array<double, 3> p = tb.position(tb.to_surface_point(get(on_b, v)));
     put(point_b, v, K::Point_3(p[0], p[1], p[2]));
@@ -1047,7 +1045,8 @@ Overlay_summary write_overlay(const Cit& cit,
       return fail(error);
   }
   for(int s = 0; s < 2; ++s) {
-    const std::string ply = (dir / (std::string("edges_") + (s == 0 ? "AonB" : "BonA") + ".ply")).string();
+    const std::string ply =
+        (dir / (std::string("edges_") + (s == 0 ? "AonB" : "BonA") + ".ply")).string();
     if(!write_edge_images(cit, s, s == 0 ? a : b, ply, error))
       return fail(error);
   }
@@ -1489,6 +1488,8 @@ Run_result run_pair(const Pair_inputs& in,
   t = Clock::now();
   Json& ov = report["overlay"];
   ov = Json::object();
+  for(const char* key : {"status", "message", "polygons", "vertices", "area_a", "area_b"})
+    ov[key] = Json();
   const CIT::Error_code overlay_ec = cit.overlay_status();
   ov["build_s"] = cit.overlay_seconds();
   Overlay_summary summary;
@@ -1522,8 +1523,8 @@ Run_result run_pair(const Pair_inputs& in,
               << ta.number_of_edges() << " edges, " << ta.number_of_faces() << " faces; energy "
               << fixed(energy, 4) << ", min angle " << fixed(min_angle_deg, 2)
               << " deg, valid; overlay " << summary.polygons << " polygons; read "
-              << fixed(seconds_read, 2) << " s, build " << fixed(seconds_build, 2)
-              << " s, overlay " << fixed(seconds_overlay, 2) << " s" << where << '\n';
+              << fixed(seconds_read, 2) << " s, build " << fixed(seconds_build, 2) << " s, overlay "
+              << fixed(seconds_overlay, 2) << " s" << where << '\n';
   }
   return finish(EXIT_OK, "ok", "");
 }
