@@ -34,6 +34,7 @@ struct Options
 {
   std::string data_dir = CIT_SHARED_DATA_DIR;
   int repetitions = 5;
+  int threads = 1;
   std::vector<int> sizes;
 };
 
@@ -47,6 +48,8 @@ inline Options parse_options(int argc, char** argv, const char* name, std::vecto
       o.data_dir = argv[++i];
     else if(arg == "--repetitions" && i + 1 < argc)
       o.repetitions = std::max(1, std::atoi(argv[++i]));
+    else if(arg == "--threads" && i + 1 < argc)
+      o.threads = std::max(1, std::atoi(argv[++i]));
     else if(arg == "--sizes" && i + 1 < argc) {
       o.sizes.clear();
       std::stringstream ss(argv[++i]);
@@ -54,7 +57,8 @@ inline Options parse_options(int argc, char** argv, const char* name, std::vecto
       while(std::getline(ss, tok, ','))
         o.sizes.push_back(std::atoi(tok.c_str()));
     } else {
-      std::cerr << "usage: " << name << " [--data-dir DIR] [--repetitions N] [--sizes a,b,...]\n";
+      std::cerr << "usage: " << name
+                << " [--data-dir DIR] [--repetitions N] [--threads N] [--sizes a,b,...]\n";
       std::exit(arg == "--help" ? EXIT_SUCCESS : EXIT_FAILURE);
     }
   }

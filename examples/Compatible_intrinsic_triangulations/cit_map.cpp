@@ -32,7 +32,9 @@
 #include <cctype>
 #include <charconv>
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -48,6 +50,12 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#ifdef _WIN32
+#include <io.h>
+#else
+#include <unistd.h>
+#endif
 
 namespace CIT = CGAL::Compatible_intrinsic_triangulations;
 namespace fs = std::filesystem;
@@ -72,6 +80,25 @@ const char* const program = "cit_map";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// ------------------------------------------------------------------------------------ Ctrl-C
+
+// Set by the first SIGINT: the optimizer stops after its current step and every output is
+// still written. The handler restores the default one, so that a second Ctrl-C terminates.
+volatile std::sig_atomic_t interrupted = 0;
+
+extern "C" void on_sigint(int) {
+  interrupted = 1;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+bool stderr_is_terminal() {
+#ifdef _WIN32
+  return _isatty(_fileno(stderr)) != 0;
+#else
+  return isatty(fileno(stderr)) != 0;
+#endif
 }
 
 // ------------------------------------------------------------------------------------ JSON
@@ -354,7 +381,7 @@ struct Options
   std::vector<std::string> demos; // "genus0", "genus1"
   std::size_t demo_faces = 2000;
   std::string out = "cit_out";
-  long steps = 0;
+  long steps = -1;                     // optimizer steps; negative: until converged
   std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face
   std::array<std::string, 2> texture;  // --texture-a/-b: "", "checker" or an image file
   bool render = false;
@@ -373,10 +400,16 @@ void print_help(std::ostream& os) {
   cit_map --demo [genus0|genus1] [--demo-faces N] [options]
   cit_map --help
 
+examples:
+  cit_map --demo genus1 --demo-faces 1000 --steps 20 --out out
+  cit_map --data-dir vase --steps 0 --out out      (build and check the CIT only)
+
 Builds a compatible intrinsic triangulation (CIT, Takayama 2022, Sec. 4) of two closed triangle
 meshes A and B of equal genus from the images of their vertices on each other, checks it with
-is_valid(), writes its overlay (the common refinement of A and B, Sec. 5) as a pair of OBJ files,
-the images of the input edges of each mesh on the other and a JSON report.
+is_valid(), optimizes the map (lowers its symmetric Dirichlet energy by moving the vertex
+images, Sec. 6; see --steps), writes the optimized vertex images, the overlay of the final CIT
+(the common refinement of A and B, Sec. 5) as a pair of OBJ files, the images of the input edges
+of each mesh on the other and a JSON report.
 
 inputs (exactly one of the three forms):
   --mesh-a FILE       mesh A (OFF, OBJ or PLY, read with CGAL::IO::read_polygon_mesh; an OBJ
@@ -409,8 +442,11 @@ options:
                       input file or if a file written into DIR would overwrite an input file.
   --fix-anchors       keep vertex-to-vertex image pairs merged (anchors) instead of splitting them
                       (always on with --landmarks-a/-b: the cones become anchors)
-  --steps N           optimizer steps (default 0: build the CIT only). The optimizer is not
-                      implemented yet: N > 0 prints a note and behaves like 0.
+  --steps N           optimize the map after the CIT is built (paper Sec. 6) for at most N
+                      accepted steps; default: until converged; 0: build the CIT only. A
+                      progress line per step goes to stderr (unless --quiet). Ctrl-C stops
+                      after the current step and still writes every output (a second Ctrl-C
+                      terminates at once)
   --uv-atlas-a KIND   generate texture coordinates on A (replacing those of its file, if any):
                       cylindrical, spherical (around a principal axis) or per-face (every face
                       its own chart, every edge a seam); see uv_atlas.h
@@ -434,8 +470,8 @@ output files (in DIR):
                                            texture_coordinates ("file", the atlas kind or null)
                         input.map_ab/ba    file and vertex/edge/face/snapped image counts
                         input.demo         description of the generated pair (--demo only)
-                        options            fix_anchors, steps, uv_atlas_a/b, texture_a/b,
-                                           render
+                        options            fix_anchors, steps (-1: until converged),
+                                           uv_atlas_a/b, texture_a/b, render
                         initialization     landmark input only: orbifold type, weights, cones
                                            (positions and vertices), chosen automatically,
                                            flipped and collapsed embedding triangles, unlocated
@@ -452,16 +488,28 @@ output files (in DIR):
                                            validation_message, error (code, message)
                         energy.initial     symmetric Dirichlet energy (>= 4, both surfaces scaled to
                                            area 1); null if no CIT was built
-                        optimization       null (not implemented yet)
+                        energy.final       the energy of the final (optimized) CIT, whose overlay
+                                           is written; equal to energy.initial with --steps 0
+                        optimization       steps (accepted), converged, status ("converged" |
+                                           "max_steps" | "cancelled" | "not_compatible"),
+                                           mode_switches, cit_builds (line-search trials),
+                                           step_seconds_median; null with --steps 0 or if no CIT
+                                           was built
                         overlay            status ("ok" | "failed"), message, build_s (seconds
                                            to build the overlay), polygons, vertices, area_a,
                                            area_b (sums of the polygon areas at the positions on
                                            A and on B: the areas of A and B); null if no valid
                                            CIT was built
-                        timing_s           generate (--demo), read, build, validate, overlay
-                                           (building it and writing its files), render
-                                           (--render), total
+                        timing_s           generate (--demo), read, build, validate, optimize
+                                           (null with --steps 0), overlay (building it and
+                                           writing its files), render (--render), total
                         stages             every counter and time of Initialization_statistics
+  energy.csv          unless --steps 0: 'step,energy,step_size,mode,seconds', row 0 the initial
+                      state, then one row per accepted step (mode second or first, seconds since
+                      the start of the optimization); flushed after every row
+  AtoB_optimized.txt, BtoA_optimized.txt
+                      unless --steps 0: the vertex images of the optimized map (the current
+                      images of the final CIT), in the --map-ab/--map-ba format, full precision
   overlay_BonA.obj    the overlay polygons at their positions on A (A's input coordinates), with
                       per-corner texture coordinates (vt) of B carried over through the map when
                       B has them (seams of B's atlas stay seams); mtllib/usemtl with --texture-b
@@ -488,7 +536,9 @@ output files (in DIR):
   holds the overall status and both reports under "runs".
 
 stdout: one summary line per CIT (unless --quiet); with --verbose, the details above.
-stderr: errors, naming the file and the line or the element at fault.
+stderr: errors, naming the file and the line or the element at fault; unless --quiet, one
+  progress line per optimizer step ('step K  energy E  step size S  mode second|first  elapsed
+  T s  ~R s left', the estimate only with --steps N), updated in place on a terminal.
 
 exit status:
   0   a valid CIT was built
@@ -787,6 +837,13 @@ Json images_to_json(const std::string& file, const CIT::IO::Vertex_image_read_re
   j["face_points"] = r.number_of_face_points;
   j["snapped_points"] = r.number_of_snapped_points;
   return j;
+}
+
+// the shortest text that reads back to `x`
+std::string shortest(double x) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, r.ptr);
 }
 
 std::string fixed(double x, int digits) {
@@ -1099,6 +1156,7 @@ Run_result run_pair(const Pair_inputs& in,
   report["landmark_error"] = Json();
   report["cit"] = Json();
   report["energy"]["initial"] = Json();
+  report["energy"]["final"] = Json();
   report["optimization"] = Json();
   report["overlay"] = Json();
   Json& timing = report["timing_s"];
@@ -1108,6 +1166,7 @@ Run_result run_pair(const Pair_inputs& in,
   timing["read"] = Json();
   timing["build"] = Json();
   timing["validate"] = Json();
+  timing["optimize"] = Json();
   timing["overlay"] = Json();
   if(opt.render)
     timing["render"] = Json();
@@ -1138,6 +1197,9 @@ Run_result run_pair(const Pair_inputs& in,
   {
     std::vector<std::string> outputs = in.extra_outputs;
     outputs.push_back("report.json");
+    if(opt.steps != 0)
+      for(const char* name : {"energy.csv", "AtoB_optimized.txt", "BtoA_optimized.txt"})
+        outputs.push_back(name);
     std::vector<std::string> inputs = {in.mesh_a, in.mesh_b};
     for(int s = 0; s < 2; ++s) {
       outputs.push_back("overlay_" + other_on(s) + ".obj");
@@ -1373,9 +1435,6 @@ Run_result run_pair(const Pair_inputs& in,
   }
 
   // ---- build the CIT
-  if(opt.steps > 0 && !opt.quiet)
-    std::cerr << program << ": note: --steps " << opt.steps
-              << ": the optimizer is not implemented yet; building the CIT only (as --steps 0)\n";
   CIT::Initialization_options init;
   init.fix_anchors = fix_anchors;
   t = Clock::now();
@@ -1483,6 +1542,121 @@ Run_result run_pair(const Pair_inputs& in,
   }
   const double energy = cit.energy();
   report["energy"]["initial"] = energy;
+  // the summary line describes the CIT built from the input images, as the "cit" section
+  const std::array<int, 3> initial_size{
+      {int(ta.number_of_vertices()), int(ta.number_of_edges()), int(ta.number_of_faces())}};
+
+  // ---- optimize (paper Sec. 6); the overlay below is that of the optimized CIT
+  double final_energy = energy;
+  std::string optimization_summary;
+  if(opt.steps != 0) {
+    t = Clock::now();
+    const fs::path csv_path = out_dir / "energy.csv";
+    std::ofstream csv(csv_path, std::ios::binary);
+    csv << "step,energy,step_size,mode,seconds\n" << std::flush;
+    if(!csv)
+      return finish(EXIT_BAD_INPUT, "input_error", "cannot write " + csv_path.string());
+    const bool terminal = stderr_is_terminal();
+    std::vector<double> step_seconds; // duration of each accepted step
+    double previous_seconds = 0;
+    std::size_t line_length = 0; // of the last progress line, on a terminal
+    bool csv_ok = true;
+    CIT::Optimization_settings settings;
+    settings.max_steps = opt.steps < 0 ? -1 : int(std::min<long>(opt.steps, INT_MAX));
+    settings.callback = [&](const CIT::Optimization_step& row) {
+      const char* mode = row.first_order ? "first" : "second";
+      csv << row.step << ',' << shortest(row.energy) << ',' << shortest(row.step_size) << ','
+          << mode << ',' << shortest(row.seconds) << '\n'
+          << std::flush;
+      csv_ok = csv_ok && bool(csv);
+      if(row.step > 0) {
+        step_seconds.push_back(row.seconds - previous_seconds);
+        if(!opt.quiet) {
+          std::ostringstream line;
+          line << prefix << "step " << row.step << "  energy " << fixed(row.energy, 6)
+               << "  step size " << std::setprecision(3) << row.step_size << "  mode " << mode
+               << "  elapsed " << fixed(row.seconds, 1) << " s";
+          if(opt.steps > 0) {
+            std::vector<double> d = step_seconds;
+            std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+            const double left = d[d.size() / 2] * double(std::max(0L, opt.steps - row.step));
+            line << "  ~" << fixed(left, 1) << " s left";
+          }
+          std::string text = line.str();
+          if(terminal) {
+            const std::size_t length = text.size();
+            if(length < line_length)
+              text.append(line_length - length, ' ');
+            line_length = length;
+            std::cerr << '\r' << text << std::flush;
+          } else {
+            std::cerr << text << '\n' << std::flush;
+          }
+        }
+      }
+      previous_seconds = row.seconds;
+      return interrupted == 0;
+    };
+    const CIT::Optimization_report r = cit.optimize(settings);
+    if(terminal && line_length > 0)
+      std::cerr << '\n';
+    const double seconds_optimize = seconds_since(t);
+    timing["optimize"] = seconds_optimize;
+    if(r.status == CIT::Optimization_report::CANCELLED && interrupted != 0 && !opt.quiet)
+      std::cerr << program << ": " << prefix << "interrupted after step " << r.steps
+                << "; writing the outputs\n";
+    final_energy = cit.energy();
+    Json& o = report["optimization"];
+    o = Json::object();
+    o["steps"] = r.steps;
+    o["converged"] = r.status == CIT::Optimization_report::CONVERGED;
+    o["status"] = CIT::to_string(r.status);
+    o["mode_switches"] = r.mode_switches;
+    o["cit_builds"] = r.cit_builds;
+    if(step_seconds.empty()) {
+      o["step_seconds_median"] = Json();
+    } else {
+      std::vector<double> d = step_seconds;
+      std::sort(d.begin(), d.end());
+      const std::size_t m = d.size() / 2;
+      o["step_seconds_median"] = d.size() % 2 == 1 ? d[m] : 0.5 * (d[m - 1] + d[m]);
+    }
+    o["message"] = r.message;
+    if(!csv_ok)
+      return finish(EXIT_BAD_INPUT, "input_error", "cannot write " + csv_path.string());
+    if(r.status == CIT::Optimization_report::NOT_COMPATIBLE || !cit.is_compatible()) {
+      const std::string message = "the optimizer found no valid CIT: " + r.message;
+      if(!opt.quiet)
+        std::cout << prefix << "cit_failed: " << message << where << '\n';
+      return finish(EXIT_CIT_FAILED, "cit_failed", message);
+    }
+    report["energy"]["final"] = final_energy;
+
+    // the optimized vertex images, in the input format: the images the final CIT was built
+    // from, so that reading them back rebuilds the same CIT
+    Image_map opt_ab =
+        a.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_optimized").first;
+    Image_map opt_ba =
+        b.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_optimized").first;
+    for(int s = 0; s < 2; ++s) {
+      const Mesh& m = s == 0 ? a : b;
+      Image_map& images = s == 0 ? opt_ab : opt_ba;
+      Cit::Index i = 0;
+      for(Mesh::Vertex_index v : vertices(m))
+        put(images, v, cit.built_image(s, i++));
+    }
+    const std::string file_ab = (out_dir / "AtoB_optimized.txt").string();
+    const std::string file_ba = (out_dir / "BtoA_optimized.txt").string();
+    if(!CIT::IO::write_vertex_images(file_ab, a, b, opt_ab))
+      return finish(EXIT_BAD_INPUT, "input_error", "cannot write " + file_ab);
+    if(!CIT::IO::write_vertex_images(file_ba, b, a, opt_ba))
+      return finish(EXIT_BAD_INPUT, "input_error", "cannot write " + file_ba);
+    optimization_summary = " -> " + fixed(final_energy, 4) + " (" + std::to_string(r.steps) +
+                           " steps, " + CIT::to_string(r.status) + ", " +
+                           fixed(seconds_optimize, 2) + " s)";
+  } else {
+    report["energy"]["final"] = final_energy;
+  }
 
   // ---- the overlay (paper Sec. 5) and its files
   t = Clock::now();
@@ -1519,9 +1693,9 @@ Run_result run_pair(const Pair_inputs& in,
     return finish(EXIT_BAD_INPUT, "input_error", summary.error);
 
   if(!opt.quiet) {
-    std::cout << prefix << "ok: CIT with " << ta.number_of_vertices() << " vertices, "
-              << ta.number_of_edges() << " edges, " << ta.number_of_faces() << " faces; energy "
-              << fixed(energy, 4) << ", min angle " << fixed(min_angle_deg, 2)
+    std::cout << prefix << "ok: CIT with " << initial_size[0] << " vertices, " << initial_size[1]
+              << " edges, " << initial_size[2] << " faces; energy " << fixed(energy, 4)
+              << optimization_summary << ", min angle " << fixed(min_angle_deg, 2)
               << " deg, valid; overlay " << summary.polygons << " polygons; read "
               << fixed(seconds_read, 2) << " s, build " << fixed(seconds_build, 2) << " s, overlay "
               << fixed(seconds_overlay, 2) << " s" << where << '\n';
@@ -1598,6 +1772,9 @@ int main(int argc, char** argv) {
     print_help(std::cout);
     return EXIT_OK;
   }
+
+  if(opt.steps != 0)
+    std::signal(SIGINT, on_sigint);
 
   const fs::path out = opt.out;
   if(opt.mode == Options::FILES) {

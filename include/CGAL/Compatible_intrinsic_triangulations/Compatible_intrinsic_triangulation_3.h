@@ -114,7 +114,8 @@ public:
     , m_core(o.m_core)
     , m_input_error(o.m_input_error)
     , m_message(o.m_message)
-    , m_options(o.m_options) {
+    , m_options(o.m_options)
+    , m_built_from(o.m_built_from) {
     repoint();
     std::lock_guard<std::mutex> lock(o.m_overlay_mutex);
     m_overlay = o.m_overlay;
@@ -127,6 +128,7 @@ public:
     m_input_error = o.m_input_error;
     m_message = o.m_message;
     m_options = o.m_options;
+    m_built_from = o.m_built_from;
     repoint();
     if(this != &o) {
       std::scoped_lock lock(m_overlay_mutex, o.m_overlay_mutex);
@@ -185,6 +187,7 @@ public:
       return error_code();
     }
     m_options = options;
+    m_built_from = images;
     m_sp = m_fresh;
     repoint();
     internal::Cit_core<typename Traits::Layout_kernel>& c = m_core;
@@ -355,6 +358,16 @@ public:
     auto it = m_core.vertex_of[1 - side].find(x);
     CGAL_assertion(it != m_core.vertex_of[1 - side].end());
     return m_sp[1 - side].face_location(it->second);
+  }
+
+  /// returns the image of input vertex `i` of `side` that the current CIT was built from (by
+  /// `initialize()`, or by the last accepted step of `optimize()`), after the snapping of
+  /// `Initialization_options::zero_weight`. Building a CIT again from these images gives the
+  /// same CIT; `current_image()` can differ where merging moved a vertex.
+  /// \pre `is_compatible()`
+  Face_location built_image(int side, Index i) const {
+    CGAL_precondition(is_compatible());
+    return m_sp[1 - side].to_face_location(m_built_from[side][i]);
   }
 
   /// returns the kind of vertex `v` of `side`
@@ -657,6 +670,7 @@ private:
   std::array<Error_code, 2> m_input_error{{ERROR_EMPTY_MESH, ERROR_EMPTY_MESH}};
   std::string m_message;
   Initialization_options m_options;
+  std::array<std::vector<Surface_point>, 2> m_built_from; // the images of the last initialize()
   mutable std::mutex m_overlay_mutex;
   mutable std::shared_ptr<const Overlay_cache> m_overlay;
 };

@@ -53,6 +53,9 @@ struct Optimization_settings
   double snap_threshold = 0.005;
   /// the largest number of CITs built in one line search before it gives up
   int max_line_search_trials = 200;
+  /// the number of threads: the line searches of one second-order step (one per Laplacian
+  /// weight) run in parallel; the results do not depend on this number
+  int threads = 1;
   /// called after every accepted step (and with row 0 before the first); returning `false`
   /// stops the optimization after that step
   std::function<bool(const Optimization_step&)> callback;

@@ -16,11 +16,14 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -57,7 +60,6 @@ public:
       return report;
     }
     m_n = {{m_cit.core().n[0], m_cit.core().n[1]}};
-    m_trial.reset(new Cit(m_cit));
     double wL = m_set.initial_laplacian_weight;
     bool first_order = false;
     int successes = 0, successes_before = 1;
@@ -312,15 +314,17 @@ private:
         const int r = dof(side, i);
         const Eigen::Vector2d v = m_S_unscaled[k] * (s * Eigen::Vector2d(d[r], d[r + 1]));
         const double len = v.norm();
-        if(!(len > 0))
-          continue;
         const Surface_point& p = x[side][i];
-        double angle = std::atan2(v[1], v[0]);
-        if(p.is_edge())
-          angle = Q.face_to_edge_angle(I.face(2 * p.element), p.element, angle);
-        Surface_point q = Q.trace_on_input(p, angle, len).end;
+        Surface_point q = p;
+        if(len > 0) {
+          double angle = std::atan2(v[1], v[0]);
+          if(p.is_edge())
+            angle = Q.face_to_edge_angle(I.face(2 * p.element), p.element, angle);
+          q = Q.trace_on_input(p, angle, len).end;
+        }
+        // snap near-edge images onto the edge, as the reference does when it reads images, so
+        // that images written and read back give the same CIT
         if(q.is_face()) {
-          // snap near-edge images onto the edge, as the reference does
           int smallest = 0;
           for(int c = 1; c < 3; ++c)
             if(q.coordinates[c] < q.coordinates[smallest])
@@ -341,16 +345,31 @@ private:
     return true;
   }
 
-  // builds the CIT of x + s d into m_trial; returns its energy (infinity if infeasible)
-  double trial(const Images& x, const Eigen::VectorXd& d, double s) {
+  // the state of one line search: two CIT objects used in turn (the last feasible trial and
+  // the next one), the maximum step and the number of CITs built
+  struct Search
+  {
+    std::unique_ptr<Cit> trial, kept;
+    double smax = 0;
+    int builds = 0;
+    double s = 0, E = std::numeric_limits<double>::infinity(); // result
+    Eigen::VectorXd d;
+    double slope = 0;
+    bool ok = false;
+  };
+
+  // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible)
+  double trial(Search& w, const Images& x, double s) const {
     Images y;
-    if(!displace(x, d, s, y))
+    if(!displace(x, w.d, s, y))
       return std::numeric_limits<double>::infinity();
-    ++m_builds;
-    if(m_trial->initialize_from_points(y, m_cit.initialization_options()) != OK)
+    ++w.builds;
+    if(w.trial->initialize_from_points(y, m_cit.initialization_options()) != OK)
       return std::numeric_limits<double>::infinity();
-    return m_trial->energy();
+    return w.trial->energy();
   }
+  // keeps the last trial (swaps the two objects)
+  static void keep(Search& w) { std::swap(w.trial, w.kept); }
 
   double max_tangent_length(const Eigen::VectorXd& d) const {
     double m = 0;
@@ -360,65 +379,56 @@ private:
     return m;
   }
 
-  // line search along d: the largest feasible step from m_smax up or down, then Armijo
-  // backtracking; on success `best` holds the new CIT
-  bool line_search(const Images& x,
-                   const Eigen::VectorXd& d,
-                   double slope,
-                   double E0,
-                   std::unique_ptr<Cit>& best,
-                   double& best_s,
-                   double& best_E) {
+  // line search along w.d: the largest feasible step from w.smax up or down, then Armijo
+  // backtracking; on success w.kept holds the new CIT, w.s and w.E its step and energy
+  void line_search(Search& w, const Images& x, double E0) const {
     const double factor = m_set.max_step_factor;
-    double s = m_smax;
-    double E = trial(x, d, s);
-    std::unique_ptr<Cit> at_max;
-    double E_max = E;
+    const double dnorm = w.d.norm();
+    double s = w.smax;
+    double E = trial(w, x, s);
     int budget = m_set.max_line_search_trials;
-    if(std::isfinite(E)) { // up
-      at_max.reset(new Cit(*m_trial));
+    if(std::isfinite(E)) { // up: grow while feasible
+      keep(w);
       while(--budget > 0) {
-        const double E2 = trial(x, d, s * factor);
+        const double E2 = trial(w, x, s * factor);
         if(!std::isfinite(E2))
           break;
         s *= factor;
-        E_max = E2;
-        at_max.reset(new Cit(*m_trial));
+        E = E2;
+        keep(w);
       }
-    } else { // down
+    } else { // down: shrink until feasible
       while(--budget > 0 && !std::isfinite(E)) {
         s /= factor;
-        if(s * d.norm() < 1e-30)
-          return false;
-        E = trial(x, d, s);
+        if(s * dnorm < 1e-30)
+          return;
+        E = trial(w, x, s);
       }
       if(!std::isfinite(E))
-        return false;
-      E_max = E;
-      at_max.reset(new Cit(*m_trial));
+        return;
+      keep(w);
     }
-    m_smax = s;
-    // Armijo backtracking; the first trial is the one at the maximum step, already built
+    w.smax = s;
+    // Armijo backtracking; the first candidate is the maximum step, already built (kept)
     double prev_E = std::numeric_limits<double>::quiet_NaN();
-    E = E_max;
     for(; budget > 0; --budget) {
-      if(std::isfinite(E) && E < E0 + m_set.armijo * s * slope) {
-        best = at_max ? std::move(at_max) : std::unique_ptr<Cit>(new Cit(*m_trial));
-        best_s = s;
-        best_E = E;
-        return true;
+      if(std::isfinite(E) && E < E0 + m_set.armijo * s * w.slope) {
+        w.s = s;
+        w.E = E;
+        w.ok = true;
+        return;
       }
       if(std::isfinite(E) && E == prev_E)
-        return false; // no change any more
+        return; // no change any more
       if(std::isfinite(E))
         prev_E = E;
       s *= m_set.backtracking_factor;
-      if(s * d.norm() < 1e-30)
-        return false;
-      at_max.reset();
-      E = trial(x, d, s);
+      if(s * dnorm < 1e-30)
+        return;
+      E = trial(w, x, s);
+      if(std::isfinite(E))
+        keep(w);
     }
-    return false;
   }
 
   // one step; on success m_cit holds the new CIT
@@ -436,58 +446,86 @@ private:
       ls = {0};
     else
       ls = {-1, 0, 1};
-    Eigen::SimplicialLDLT<Sparse> solver;
-    if(!first_order) {
-      const Sparse pattern = D.hessian + m_P;
-      solver.analyzePattern(pattern);
-    }
-    std::unique_ptr<Cit> best;
-    double best_E = std::numeric_limits<double>::infinity(), best_s = 0;
-    int best_l = 0;
-    for(int l : ls) {
-      Eigen::VectorXd d;
+    // one search per l, each with its own factorization and CIT objects, in parallel threads
+    // if asked (the results do not depend on the number of threads)
+    std::vector<Search> searches(ls.size());
+    const Sparse pattern = first_order ? Sparse() : Sparse(D.hessian + m_P);
+    // the first maximum-step estimate needs a direction: l = 0 (or the first-order one)
+    auto direction = [&](Search& w, int l) {
       if(first_order) {
-        d = -g;
+        w.d = -g;
       } else {
+        Eigen::SimplicialLDLT<Sparse> solver;
+        solver.analyzePattern(pattern);
         const Sparse K = D.hessian + (wL * std::pow(m_set.laplacian_weight_factor, l)) * m_P;
         solver.factorize(K);
         if(solver.info() != Eigen::Success)
-          continue;
-        d = solver.solve(-g);
-        if(solver.info() != Eigen::Success || !d.allFinite())
-          continue;
+          return false;
+        w.d = solver.solve(-g);
+        if(solver.info() != Eigen::Success || !w.d.allFinite())
+          return false;
       }
       for(int k = 0; k < m_n[0] + m_n[1]; ++k)
         if(m_fixed[k])
-          d[2 * k] = d[2 * k + 1] = 0;
-      const double slope = g.dot(d);
-      if(!(slope < 0))
-        continue;
-      if(m_smax <= 0) {
-        const double m = max_tangent_length(d);
+          w.d[2 * k] = w.d[2 * k + 1] = 0;
+      w.slope = g.dot(w.d);
+      return w.slope < 0;
+    };
+    std::vector<char> have_direction(ls.size(), 0);
+    if(m_smax <= 0) {
+      const std::size_t q0 = ls.size() / 2; // l = 0
+      have_direction[q0] = 1;
+      if(direction(searches[q0], ls[q0])) {
+        const double m = max_tangent_length(searches[q0].d);
         m_smax = m > 0 ? 0.01 / m : 1;
-      }
-      std::unique_ptr<Cit> cand;
-      double s = 0, E = 0;
-      if(line_search(x, d, slope, E0, cand, s, E) && E < best_E) {
-        best = std::move(cand);
-        best_E = E;
-        best_s = s;
-        best_l = l;
+      } else {
+        m_smax = 1;
+        have_direction[q0] = 2; // computed, unusable
       }
     }
-    if(!best)
+    auto run_search = [&](std::size_t q) {
+      Search& w = searches[q];
+      if(have_direction[q] == 2 || (have_direction[q] == 0 && !direction(w, ls[q])))
+        return;
+      w.smax = m_smax;
+      w.trial.reset(new Cit(m_cit));
+      w.kept.reset(new Cit(m_cit));
+      line_search(w, x, E0);
+    };
+    const std::size_t workers = std::min<std::size_t>(std::max(1, m_set.threads), ls.size());
+    if(workers > 1) {
+      std::atomic<std::size_t> next{0};
+      auto work = [&]() {
+        for(std::size_t q; (q = next.fetch_add(1)) < ls.size();)
+          run_search(q);
+      };
+      std::vector<std::thread> pool;
+      for(std::size_t t = 1; t < workers; ++t)
+        pool.emplace_back(work);
+      work();
+      for(std::thread& t : pool)
+        t.join();
+    } else {
+      for(std::size_t q = 0; q < ls.size(); ++q)
+        run_search(q);
+    }
+    int best = -1;
+    for(std::size_t q = 0; q < ls.size(); ++q) {
+      m_builds += searches[q].builds;
+      if(searches[q].ok && (best < 0 || searches[q].E < searches[best].E))
+        best = int(q);
+    }
+    if(best < 0)
       return false;
-    m_cit = *best;
-    step_size = best_s;
+    m_cit = *searches[best].kept;
+    m_smax = searches[best].smax;
+    step_size = searches[best].s;
     if(!first_order)
-      wL *= std::pow(m_set.laplacian_weight_factor, best_l);
+      wL *= std::pow(m_set.laplacian_weight_factor, ls[best]);
     return true;
   }
-
   Cit& m_cit;
   const Optimization_settings& m_set;
-  std::unique_ptr<Cit> m_trial;
   std::array<int, 2> m_n{{0, 0}};
   std::vector<char> m_fixed;
   std::vector<Eigen::Matrix2d> m_S, m_S_unscaled; // per input vertex (A then B)

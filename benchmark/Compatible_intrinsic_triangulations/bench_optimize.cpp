@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Benchmark of the map optimizer (paper Sec. 6). Prints one JSON document:
+// {"benchmark": "optimize", "results": [{"case", "faces_a", "faces_b", "steps", "status",
+//  "energy_initial", "energy_final", "step_seconds_median", "cit_builds_per_step_median",
+//  "seconds"}, ...]}.
+//
+// Usage: bench_optimize [--data-dir DIR] [--repetitions STEPS] [--sizes 50000]
+//   --repetitions: number of steps per case (default 20; 0: until converged)
+//   --threads: threads of the optimizer (line searches in parallel)
+
+#include "bench_common.h"
+
+#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+
+using namespace cit_bench;
+
+namespace {
+
+std::vector<std::string> results;
+
+int threads = 1;
+
+void run(
+    const std::string& name, const Mesh& a, const Mesh& b, Image_map ai, Image_map bi, int steps) {
+  Cit cit(a, b);
+  if(cit.initialize(ai, bi) != CIT::OK) {
+    std::cerr << name << ": no CIT (" << cit.message() << ")\n";
+    return;
+  }
+  CIT::Optimization_settings s;
+  s.max_steps = steps > 0 ? steps : -1;
+  s.threads = threads;
+  std::vector<double> step_seconds, builds;
+  double last = 0;
+  s.callback = [&](const CIT::Optimization_step& r) {
+    if(r.step > 0) {
+      step_seconds.push_back(r.seconds - last);
+      builds.push_back(r.cit_builds);
+    }
+    last = r.seconds;
+    std::cerr << name << " step " << r.step << " energy " << r.energy << " (" << r.cit_builds
+              << " CITs, " << r.seconds << " s)\n";
+    return true;
+  };
+  const double E0 = cit.energy();
+  const CIT::Optimization_report rep = cit.optimize(s);
+  std::ostringstream os;
+  os << "{\"case\": \"" << name << "\", \"faces_a\": " << num_faces(a)
+     << ", \"faces_b\": " << num_faces(b) << ", \"steps\": " << rep.steps << ", \"status\": \""
+     << CIT::to_string(rep.status) << "\", \"energy_initial\": " << E0
+     << ", \"energy_final\": " << cit.energy()
+     << ", \"step_seconds_median\": " << median(step_seconds)
+     << ", \"cit_builds_per_step_median\": " << median(builds) << ", \"threads\": " << threads
+     << ", \"mode_switches\": " << rep.mode_switches << ", \"seconds\": " << rep.seconds << "}";
+  results.push_back(os.str());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Options o = parse_options(argc, argv, "bench_optimize", {});
+  const int steps = o.repetitions == 5 ? 20 : o.repetitions; // 5 is the shared default
+  threads = o.threads;
+  {
+    Mesh a, b;
+    Image_map ai, bi;
+    if(load_vase(o.data_dir, a, b, ai, bi))
+      run("vase", a, b, ai, bi, steps);
+  }
+  for(int n : o.sizes) {
+    Mesh a, b;
+    Image_map ai = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+    Image_map bi = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+    CIT::Demo_pair_options dp;
+    dp.target_faces = std::size_t(n);
+    CIT::make_demo_pair_genus1(a, b, ai, bi, dp);
+    run("demo_genus1_" + std::to_string(n), a, b, ai, bi, steps);
+  }
+  print_results("optimize", results);
+  return EXIT_SUCCESS;
+}
