@@ -174,6 +174,16 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
             1e-12 * diag[0]);
   }
 
+  // positions on B from the locations on B
+  auto pos_b = overlay.add_property_map<Mesh::Vertex_index, K::Point_3>("v:position_b").first;
+  CIT::compute_overlay_positions(overlay, on_b, b, pos_b);
+  for(auto v : vertices(overlay)) {
+    const V3 q = position(cit, 1, on_b[v]);
+    REQUIRE(std::abs(pos_b[v].x() - q[0]) + std::abs(pos_b[v].y() - q[1]) +
+                std::abs(pos_b[v].z() - q[2]) <=
+            1e-12 * diag[1]);
+  }
+
   // ---- the pointwise map agrees with the overlay at every overlay vertex, both ways; in
   // particular the A x B crossings found from A and from B agree
   double worst_vertex = 0, worst_crossing = 0;

@@ -72,7 +72,7 @@ struct Optimization_report
     CANCELLED,     ///< the callback returned `false`
     NOT_COMPATIBLE ///< there was no valid CIT to start from
   };
-  Status status = NOT_COMPATIBLE;
+  Status status = NOT_COMPATIBLE;      ///< why it stopped
   int steps = 0;                       ///< accepted steps
   int mode_switches = 0;               ///< switches between second- and first-order mode
   int cit_builds = 0;                  ///< CITs built in total

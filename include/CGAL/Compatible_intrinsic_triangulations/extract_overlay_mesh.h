@@ -6,6 +6,7 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+#include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -114,8 +115,8 @@ extract_overlay_mesh_impl(const Compatible_intrinsic_triangulation_3<TriangleMes
 /// The overlay is a closed polygon mesh of the genus of A and B. Its vertices are the vertices
 /// of the CIT, the crossings of input edges with intrinsic edges and the crossings of A's input
 /// edges with B's. Each vertex gets its location on A in `vertex_on_a` and on B in
-/// `vertex_on_b`, and its position on A in the point map. The positions on B are
-/// `CGAL::Polygon_mesh_processing::construct_point(get(vertex_on_b, v), b)`. Faces are added
+/// `vertex_on_b`, and its position on A in the point map; `compute_overlay_positions()` gives
+/// the positions on B. Faces are added
 /// polygon after polygon, each counterclockwise, so two calls give the same vertex and face
 /// order.
 ///
@@ -175,6 +176,27 @@ extract_overlay_mesh(const Compatible_intrinsic_triangulation_3<TriangleMesh, Tr
                      const NamedParameters& np = parameters::default_values()) {
   return internal::extract_overlay_mesh_impl(cit, overlay, vertex_on_a, vertex_on_b, corner_on_a,
                                              corner_on_b, np);
+}
+
+/// \ingroup PkgCITRef
+/// writes into `positions` the 3D point of every vertex of `overlay` on the input mesh `tm`
+/// (A or B), from its location there (`vertex_on_a` or `vertex_on_b` of
+/// `extract_overlay_mesh()`): the barycentric combination of the corners of its face, computed
+/// with the kernel of `tm`'s points (exact with an exact-constructions kernel). With the
+/// locations on B this gives the overlay's positions on B; those on A are the point map
+/// written by `extract_overlay_mesh()`.
+///
+/// \tparam VertexLocationMap a readable property map from vertices of `overlay` to
+///         `Face_location`s of `tm`
+/// \tparam VertexPointMap a writable property map from vertices of `overlay` to points
+template <class PolygonMesh, class VertexLocationMap, class TriangleMesh, class VertexPointMap>
+void compute_overlay_positions(const PolygonMesh& overlay,
+                               VertexLocationMap vertex_locations,
+                               const TriangleMesh& tm,
+                               VertexPointMap positions) {
+  const auto tm_points = get(CGAL::vertex_point, tm);
+  for(auto v : vertices(overlay))
+    put(positions, v, interpolate(get(vertex_locations, v), tm, tm_points));
 }
 
 } // namespace Compatible_intrinsic_triangulations
