@@ -382,6 +382,9 @@ struct Options
   std::size_t demo_faces = 2000;
   std::string out = "cit_out";
   long steps = -1;                     // optimizer steps; negative: until converged
+  std::string checkpoint;              // --checkpoint FILE
+  long checkpoint_every = 1;           // --checkpoint-every K
+  std::string resume;                  // --resume FILE
   std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face
   std::array<std::string, 2> texture;  // --texture-a/-b: "", "checker" or an image file
   bool render = false;
@@ -447,6 +450,13 @@ options:
                       progress line per step goes to stderr (unless --quiet). Ctrl-C stops
                       after the current step and still writes every output (a second Ctrl-C
                       terminates at once)
+  --checkpoint FILE   save the whole optimizer state to FILE every K accepted steps and at the
+                      end (temporary file + rename: FILE is never left half written)
+  --checkpoint-every K  steps between checkpoints (default 1)
+  --resume FILE       continue the optimization saved in FILE by a run on the same inputs: the
+                      CIT is rebuilt from the saved images and the continued run takes the
+                      steps the uninterrupted run would have taken (--steps counts both runs).
+                      FILE may also be the --checkpoint file of the continued run
   --uv-atlas-a KIND   generate texture coordinates on A (replacing those of its file, if any):
                       cylindrical, spherical (around a principal axis) or per-face (every face
                       its own chart, every edge a seam); see uv_atlas.h
@@ -631,6 +641,13 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
       error = value(v);
       if(error.empty() && !parse_count(v, o.steps))
         error = "--steps expects a non-negative integer, got '" + v + "'";
+    } else if(arg == "--checkpoint" || arg == "--resume") {
+      error = value(arg == "--checkpoint" ? o.checkpoint : o.resume);
+    } else if(arg == "--checkpoint-every") {
+      std::string v;
+      error = value(v);
+      if(error.empty() && (!parse_count(v, o.checkpoint_every) || o.checkpoint_every < 1))
+        error = "--checkpoint-every expects a positive integer, got '" + v + "'";
     } else if(arg == "--uv-atlas-a" || arg == "--uv-atlas-b") {
       std::string& kind = o.uv_atlas[arg == "--uv-atlas-a" ? 0 : 1];
       error = value(kind);
@@ -698,6 +715,10 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
     o.demos = {"genus0", "genus1"};
   if(o.mode != Options::DEMO && o.demo_faces != 2000)
     return "--demo-faces needs --demo";
+  if((!o.checkpoint.empty() || !o.resume.empty()) && o.demos.size() > 1)
+    return "--checkpoint and --resume need a single pair (--demo genus0 or --demo genus1)";
+  if((!o.checkpoint.empty() || !o.resume.empty()) && o.steps == 0)
+    return "--checkpoint and --resume need optimizer steps (not --steps 0)";
 #ifndef CIT_HAVE_STB
   const char* const no_stb = " needs stb, but cit_map was built without it (install libstb-dev "
                              "and reconfigure with CMake)";
@@ -1222,7 +1243,14 @@ Run_result run_pair(const Pair_inputs& in,
       outputs.push_back("AtoB_initial.txt");
       outputs.push_back("BtoA_initial.txt");
     }
-    const std::string error = prepare_output_dir(out_dir, outputs, inputs);
+    if(!opt.resume.empty())
+      inputs.push_back(opt.resume);
+    std::string error = prepare_output_dir(out_dir, outputs, inputs);
+    if(error.empty() && !opt.checkpoint.empty())
+      for(const std::string& in : inputs)
+        if(in != opt.resume && same_file(opt.checkpoint, in))
+          error =
+              "the checkpoint '" + opt.checkpoint + "' would overwrite the input file '" + in + "'";
     if(!error.empty()) {
       // nothing may be written: no report
       std::cerr << program << ": error: " << prefix << error << '\n';
@@ -1563,6 +1591,9 @@ Run_result run_pair(const Pair_inputs& in,
     bool csv_ok = true;
     CIT::Optimization_settings settings;
     settings.max_steps = opt.steps < 0 ? -1 : int(std::min<long>(opt.steps, INT_MAX));
+    settings.checkpoint_file = opt.checkpoint;
+    settings.checkpoint_interval = int(std::min<long>(opt.checkpoint_every, INT_MAX));
+    settings.resume_file = opt.resume;
     settings.callback = [&](const CIT::Optimization_step& row) {
       const char* mode = row.first_order ? "first" : "second";
       csv << row.step << ',' << shortest(row.energy) << ',' << shortest(row.step_size) << ','
@@ -1624,6 +1655,12 @@ Run_result run_pair(const Pair_inputs& in,
     o["message"] = r.message;
     if(!csv_ok)
       return finish(EXIT_BAD_INPUT, "input_error", "cannot write " + csv_path.string());
+    if(r.status == CIT::Optimization_report::RESUME_FAILED ||
+       r.status == CIT::Optimization_report::CHECKPOINT_FAILED)
+    {
+      std::cerr << program << ": error: " << prefix << r.message << '\n';
+      return finish(EXIT_BAD_INPUT, "input_error", r.message);
+    }
     if(r.status == CIT::Optimization_report::NOT_COMPATIBLE || !cit.is_compatible()) {
       const std::string message = "the optimizer found no valid CIT: " + r.message;
       if(!opt.quiet)

@@ -511,6 +511,36 @@ elseif(CASE STREQUAL "optimize")
     endif()
   endif()
 
+elseif(CASE STREQUAL "resume")
+  # 4 uninterrupted steps, and 2 steps with a checkpoint + a resumed run to 4: same energy.csv
+  run(0 --demo genus1 --demo-faces 300 --steps 4 --out "${dir}/whole" --quiet)
+  run(0 --demo genus1 --demo-faces 300 --steps 2 --checkpoint "${dir}/state.txt"
+      --out "${dir}/first" --quiet)
+  expect_files("${dir}" state.txt)
+  run(0 --demo genus1 --demo-faces 300 --steps 4 --resume "${dir}/state.txt"
+      --checkpoint "${dir}/state.txt" --out "${dir}/second" --quiet)
+  foreach(part whole second)
+    file(STRINGS "${dir}/${part}/energy.csv" rows_${part})
+    set(energies_${part} "")
+    foreach(row IN LISTS rows_${part})
+      if(row MATCHES "^([0-9]+),([0-9.eE+-]+),")
+        list(APPEND energies_${part} "${CMAKE_MATCH_1}:${CMAKE_MATCH_2}")
+      endif()
+    endforeach()
+  endforeach()
+  if(NOT energies_whole STREQUAL energies_second)
+    message(FATAL_ERROR "resumed energies differ:\n${energies_whole}\n${energies_second}")
+  endif()
+  # a broken checkpoint is refused, naming the file
+  file(WRITE "${dir}/broken.txt" "cit-optimizer-checkpoint 1\nvertices 3 4\n")
+  run(2 --demo genus1 --demo-faces 300 --steps 4 --resume "${dir}/broken.txt"
+      --out "${dir}/broken")
+  expect_match("${err}" "broken.txt" "stderr")
+  # the checkpoint may not overwrite an input
+  set(w "${dir}/whole")
+  run(2 --mesh-a "${w}/A.off" --mesh-b "${w}/B.off" --map-ab "${w}/AtoB.txt"
+      --map-ba "${w}/BtoA.txt" --steps 2 --checkpoint "${w}/A.off" --out "${dir}/x")
+  expect_match("${err}" "would overwrite the input" "stderr")
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()

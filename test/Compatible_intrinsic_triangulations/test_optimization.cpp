@@ -244,3 +244,60 @@ TEST_CASE("anchors stay fixed during optimization", "[optimization]") {
     REQUIRE(q.is_vertex());
   }
 }
+
+TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
+  for(int anchored = 0; anchored < 2; ++anchored) {
+    CIT::Demo_pair_options o;
+    o.target_faces = 600;
+    if(anchored) {
+      o.equal_vertex_counts = true;
+      o.offset_parameters = false;
+    }
+    Pair p;
+    CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+    CIT::Initialization_options io;
+    io.fix_anchors = anchored != 0;
+    const std::string file = std::string("cit_checkpoint_test_") + char('0' + anchored) + ".txt";
+    // uninterrupted: 6 steps
+    Cit whole(p.a, p.b);
+    REQUIRE(whole.initialize(p.a_img, p.b_img, io) == CIT::OK);
+    CIT::Optimization_settings s;
+    s.max_steps = 6;
+    const CIT::Optimization_report r_whole = whole.optimize(s);
+    INFO("anchored " << anchored << ": " << r_whole.message);
+    REQUIRE(r_whole.rows.size() >= 2);
+    // 3 steps with a checkpoint, then a fresh object resumes from it
+    Cit first(p.a, p.b);
+    REQUIRE(first.initialize(p.a_img, p.b_img, io) == CIT::OK);
+    CIT::Optimization_settings s1 = s;
+    s1.max_steps = 3;
+    s1.checkpoint_file = file;
+    const CIT::Optimization_report r_first = first.optimize(s1);
+    REQUIRE(r_first.status != CIT::Optimization_report::CHECKPOINT_FAILED);
+    Cit second(p.a, p.b); // not initialized: the checkpoint rebuilds the CIT
+    CIT::Optimization_settings s2 = s;
+    s2.resume_file = file;
+    const CIT::Optimization_report r_second = second.optimize(s2);
+    INFO(r_second.message);
+    REQUIRE(r_second.status != CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r_second.rows.size() == r_whole.rows.size());
+    for(std::size_t k = 0; k < r_whole.rows.size(); ++k) {
+      REQUIRE(r_second.rows[k].energy == Approx(r_whole.rows[k].energy).epsilon(1e-12));
+      REQUIRE(r_second.rows[k].step_size == Approx(r_whole.rows[k].step_size).epsilon(1e-12));
+    }
+    REQUIRE(second.energy() == Approx(whole.energy()).epsilon(1e-12));
+    if(anchored)
+      for(int v = 0; v < second.triangulation(0).number_of_original_vertices(); ++v)
+        REQUIRE(second.vertex_kind(0, v) == whole.vertex_kind(0, v));
+    // a broken checkpoint is refused with a message
+    {
+      std::ofstream os(file);
+      os << "cit-optimizer-checkpoint 1\nvertices 1 2\n";
+    }
+    Cit third(p.a, p.b);
+    const CIT::Optimization_report r_bad = third.optimize(s2);
+    REQUIRE(r_bad.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r_bad.message.find(file) != std::string::npos);
+    std::remove(file.c_str());
+  }
+}

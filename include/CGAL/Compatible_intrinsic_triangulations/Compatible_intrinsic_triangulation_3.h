@@ -568,6 +568,8 @@ public:
     }
     return *m_overlay;
   }
+  /// the image (on the other input mesh) of input vertex i of `side` the CIT was built from
+  const Surface_point& built_from(int side, Index i) const { return m_built_from[side][i]; }
   /// drops the cached overlay (the next query rebuilds it; benchmarks use this)
   void invalidate_overlay() {
     std::lock_guard<std::mutex> lock(m_overlay_mutex);

@@ -56,6 +56,18 @@ struct Optimization_settings
   /// the number of threads: the line searches of one second-order step (one per Laplacian
   /// weight) run in parallel; the results do not depend on this number
   int threads = 1;
+  /// if not empty, the whole optimizer state is saved to this file every
+  /// `checkpoint_interval` accepted steps and when the optimization stops (written to a
+  /// temporary file first, then renamed over the old one, so that a crash never leaves a
+  /// broken checkpoint)
+  std::string checkpoint_file;
+  /// accepted steps between two checkpoints
+  int checkpoint_interval = 1;
+  /// if not empty, the optimization continues from this checkpoint (written by a run on the
+  /// same two meshes): the CIT is rebuilt from the saved images, which gives the same CIT, and
+  /// the optimizer state is restored, so that the continued run takes exactly the steps the
+  /// uninterrupted one would have taken. `max_steps` counts the steps of both runs together.
+  std::string resume_file;
   /// called after every accepted step (and with row 0 before the first); returning `false`
   /// stops the optimization after that step
   std::function<bool(const Optimization_step&)> callback;
@@ -67,10 +79,12 @@ struct Optimization_report
 {
   /// why the optimization stopped
   enum Status {
-    CONVERGED,     ///< neither mode found a step lowering the energy by more than the threshold
-    MAX_STEPS,     ///< `Optimization_settings::max_steps` steps were taken
-    CANCELLED,     ///< the callback returned `false`
-    NOT_COMPATIBLE ///< there was no valid CIT to start from
+    CONVERGED,        ///< neither mode found a step lowering the energy by more than the threshold
+    MAX_STEPS,        ///< `Optimization_settings::max_steps` steps were taken
+    CANCELLED,        ///< the callback returned `false`
+    NOT_COMPATIBLE,   ///< there was no valid CIT to start from
+    RESUME_FAILED,    ///< the checkpoint to resume from could not be read or does not fit
+    CHECKPOINT_FAILED ///< a checkpoint could not be written
   };
   Status status = NOT_COMPATIBLE;      ///< why it stopped
   int steps = 0;                       ///< accepted steps
@@ -93,6 +107,10 @@ inline const char* to_string(Optimization_report::Status s) {
     return "cancelled";
   case Optimization_report::NOT_COMPATIBLE:
     return "not_compatible";
+  case Optimization_report::RESUME_FAILED:
+    return "resume_failed";
+  case Optimization_report::CHECKPOINT_FAILED:
+    return "checkpoint_failed";
   }
   return "unknown";
 }

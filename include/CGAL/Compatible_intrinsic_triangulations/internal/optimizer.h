@@ -21,8 +21,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -55,25 +59,62 @@ public:
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
     Optimization_report report;
-    if(!m_cit.is_compatible()) {
-      report.message = "no valid CIT to optimize";
-      return report;
-    }
-    m_n = {{m_cit.core().n[0], m_cit.core().n[1]}};
-    double wL = m_set.initial_laplacian_weight;
-    bool first_order = false;
-    int successes = 0, successes_before = 1;
-    Optimization_step row0;
-    row0.energy = m_cit.energy();
-    row0.laplacian_weight = wL;
-    report.rows.push_back(row0);
-    if(m_set.callback && !m_set.callback(row0)) {
-      report.status = Optimization_report::CANCELLED;
-      report.seconds = elapsed();
-      return report;
-    }
+    m_n = {{m_cit.triangulation(0).number_of_original_vertices(),
+            m_cit.triangulation(1).number_of_original_vertices()}};
+    State st;
+    st.wL = m_set.initial_laplacian_weight;
     m_smax = -1; // estimated at the first step
+    if(!m_set.resume_file.empty()) {
+      std::string error;
+      if(!load_checkpoint(m_set.resume_file, st, report, error)) {
+        report.status = Optimization_report::RESUME_FAILED;
+        report.message = error;
+        return report;
+      }
+      for(const Optimization_step& r : report.rows)
+        if(m_set.callback && !m_set.callback(r)) {
+          report.status = Optimization_report::CANCELLED;
+          report.seconds = elapsed();
+          return report;
+        }
+    } else {
+      if(!m_cit.is_compatible()) {
+        report.message = "no valid CIT to optimize";
+        return report;
+      }
+      Optimization_step row0;
+      row0.energy = m_cit.energy();
+      row0.laplacian_weight = st.wL;
+      report.rows.push_back(row0);
+      if(m_set.callback && !m_set.callback(row0)) {
+        report.status = Optimization_report::CANCELLED;
+        report.seconds = elapsed();
+        return report;
+      }
+    }
+    const double seconds_before = report.rows.back().seconds;
+    double& wL = st.wL;
+    bool& first_order = st.first_order;
+    int& successes = st.successes;
+    int& successes_before = st.successes_before;
+    int last_checkpoint = report.steps;
+    auto checkpoint = [&]() {
+      std::string error;
+      if(m_set.checkpoint_file.empty() || save_checkpoint(m_set.checkpoint_file, st, report, error))
+        return true;
+      report.status = Optimization_report::CHECKPOINT_FAILED;
+      report.message = error;
+      return false;
+    };
+    bool checkpoint_failed = false;
     for(;;) {
+      if(report.steps - last_checkpoint >= std::max(1, m_set.checkpoint_interval)) {
+        last_checkpoint = report.steps;
+        if(!checkpoint()) {
+          checkpoint_failed = true;
+          break;
+        }
+      }
       if(m_set.max_steps >= 0 && report.steps >= m_set.max_steps) {
         report.status = Optimization_report::MAX_STEPS;
         break;
@@ -92,7 +133,7 @@ public:
         r.first_order = first_order;
         r.laplacian_weight = wL;
         r.cit_builds = m_builds;
-        r.seconds = elapsed();
+        r.seconds = seconds_before + elapsed();
         report.rows.push_back(r);
         if(m_set.callback && !m_set.callback(r)) {
           report.status = Optimization_report::CANCELLED;
@@ -113,6 +154,10 @@ public:
       successes = 0;
       m_smax = -1; // re-estimated for the new mode
     }
+    if(checkpoint_failed)
+      return report;
+    if(last_checkpoint != report.steps && !checkpoint())
+      return report;
     report.seconds = elapsed();
     report.message = std::string(to_string(report.status)) + " after " +
                      std::to_string(report.steps) + " steps, energy " +
@@ -121,6 +166,170 @@ public:
   }
 
 private:
+  // ---------------------------------------------------------------- state and checkpoints
+  // what the optimizer carries from one step to the next (besides the CIT and m_smax)
+  struct State
+  {
+    double wL = 0;
+    bool first_order = false;
+    int successes = 0, successes_before = 1;
+  };
+
+  static void write_hex(std::ostream& os, double x) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%a", x);
+    os << buf;
+  }
+  static bool read_hex(std::istream& is, double& x) {
+    std::string tok;
+    if(!(is >> tok))
+      return false;
+    char* end = nullptr;
+    x = std::strtod(tok.c_str(), &end);
+    return end && *end == '\0';
+  }
+
+  // the whole state, in text with exact (hexadecimal) doubles
+  bool save_checkpoint(const std::string& file,
+                       const State& st,
+                       const Optimization_report& report,
+                       std::string& error) const {
+    const std::string tmp = file + ".tmp";
+    {
+      std::ofstream os(tmp);
+      if(!os) {
+        error = "cannot write the checkpoint " + tmp;
+        return false;
+      }
+      const Initialization_options& o = m_cit.initialization_options();
+      os << "cit-optimizer-checkpoint 1\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+         << int(o.fix_anchors) << ' ';
+      write_hex(os, o.snap_threshold);
+      os << ' ';
+      write_hex(os, o.zero_weight);
+      os << ' ';
+      write_hex(os, o.flip_min_relative_area);
+      os << "\nstate " << report.steps << ' ';
+      write_hex(os, st.wL);
+      os << ' ';
+      write_hex(os, m_smax);
+      os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
+         << report.mode_switches << ' ' << report.cit_builds << "\nrows " << report.rows.size()
+         << '\n';
+      for(const Optimization_step& r : report.rows) {
+        os << r.step << ' ';
+        write_hex(os, r.energy);
+        os << ' ';
+        write_hex(os, r.step_size);
+        os << ' ' << int(r.first_order) << ' ';
+        write_hex(os, r.laplacian_weight);
+        os << ' ' << r.cit_builds << ' ';
+        write_hex(os, r.seconds);
+        os << '\n';
+      }
+      os << "images\n";
+      for(int side = 0; side < 2; ++side)
+        for(int i = 0; i < m_n[side]; ++i) {
+          const Surface_point& p = m_cit.built_from(side, i);
+          os << int(p.kind) << ' ' << p.element;
+          for(double c : p.coordinates) {
+            os << ' ';
+            write_hex(os, c);
+          }
+          os << '\n';
+        }
+      os << "end\n";
+      if(!os) {
+        error = "cannot write the checkpoint " + tmp;
+        return false;
+      }
+    }
+    if(std::rename(tmp.c_str(), file.c_str()) != 0) {
+      error = "cannot rename " + tmp + " to " + file;
+      return false;
+    }
+    return true;
+  }
+
+  bool load_checkpoint(const std::string& file,
+                       State& st,
+                       Optimization_report& report,
+                       std::string& error) {
+    std::ifstream is(file);
+    if(!is) {
+      error = file + ": cannot open the checkpoint";
+      return false;
+    }
+    auto bad = [&](const std::string& what) {
+      error = file + ": " + what;
+      return false;
+    };
+    std::string tag;
+    int version = 0;
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version != 1)
+      return bad("not an optimizer checkpoint (version 1)");
+    int na = 0, nb = 0;
+    if(!(is >> tag >> na >> nb) || tag != "vertices")
+      return bad("missing vertex counts");
+    if(na != m_n[0] || nb != m_n[1])
+      return bad("written for meshes with " + std::to_string(na) + " and " + std::to_string(nb) +
+                 " vertices, these have " + std::to_string(m_n[0]) + " and " +
+                 std::to_string(m_n[1]));
+    Initialization_options o;
+    int anchors = 0;
+    if(!(is >> tag >> anchors) || tag != "options" || !read_hex(is, o.snap_threshold) ||
+       !read_hex(is, o.zero_weight) || !read_hex(is, o.flip_min_relative_area))
+      return bad("bad options line");
+    o.fix_anchors = anchors != 0;
+    int first_order = 0;
+    if(!(is >> tag >> report.steps) || tag != "state" || !read_hex(is, st.wL) ||
+       !read_hex(is, m_smax) ||
+       !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
+         report.cit_builds))
+      return bad("bad state line");
+    st.first_order = first_order != 0;
+    std::size_t nrows = 0;
+    if(!(is >> tag >> nrows) || tag != "rows" || nrows == 0 || nrows > 100000000)
+      return bad("bad rows line");
+    report.rows.resize(nrows);
+    for(Optimization_step& r : report.rows) {
+      int fo = 0;
+      if(!(is >> r.step) || !read_hex(is, r.energy) || !read_hex(is, r.step_size) || !(is >> fo) ||
+         !read_hex(is, r.laplacian_weight) || !(is >> r.cit_builds) || !read_hex(is, r.seconds))
+        return bad("bad step row");
+      r.first_order = fo != 0;
+    }
+    if(!(is >> tag) || tag != "images")
+      return bad("missing images");
+    std::array<std::vector<Surface_point>, 2> images;
+    for(int side = 0; side < 2; ++side) {
+      images[side].resize(m_n[side]);
+      const Triangulation& I = m_cit.core().tri[1 - side].input();
+      for(Surface_point& p : images[side]) {
+        int kind = 0;
+        if(!(is >> kind >> p.element) || kind < 0 || kind > 2)
+          return bad("bad image line");
+        p.kind = Surface_point::Kind(kind);
+        for(double& c : p.coordinates)
+          if(!read_hex(is, c))
+            return bad("bad image coordinates");
+        const int cap = p.is_vertex() ? I.vertices_capacity()
+                        : p.is_edge() ? I.edges_capacity()
+                                      : I.faces_capacity();
+        if(p.element < 0 || p.element >= cap)
+          return bad("an image refers to a missing element");
+      }
+    }
+    if(!(is >> tag) || tag != "end")
+      return bad("truncated checkpoint");
+    if(m_cit.initialize_from_points(images, o) != OK)
+      return bad("the saved images do not give a CIT: " + m_cit.message());
+    if(m_cit.energy() != report.rows.back().energy)
+      return bad("the rebuilt CIT has energy " + std::to_string(m_cit.energy()) +
+                 " instead of the saved " + std::to_string(report.rows.back().energy));
+    return true;
+  }
+
   // ---------------------------------------------------------------- variables
   int dof(int side, int i) const { return 2 * (side == 0 ? i : m_n[0] + i); }
 
