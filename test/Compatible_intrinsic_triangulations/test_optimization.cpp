@@ -301,3 +301,70 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     std::remove(file.c_str());
   }
 }
+
+namespace {
+
+// the radial projection of direction x onto a star-shaped mesh around the origin
+Loc radial_image(const Mesh& m, const K::Point_3& x) {
+  auto det = [](const K::Point_3& p, const K::Point_3& q, const K::Point_3& r) {
+    return p.x() * (q.y() * r.z() - q.z() * r.y()) - p.y() * (q.x() * r.z() - q.z() * r.x()) +
+           p.z() * (q.x() * r.y() - q.y() * r.x());
+  };
+  Loc best;
+  double best_min = -1e300;
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    const K::Point_3& b0 = m.point(source(h, m));
+    const K::Point_3& b1 = m.point(target(h, m));
+    const K::Point_3& b2 = m.point(target(next(h, m), m));
+    std::array<double, 3> w{{det(x, b1, b2), det(b0, x, b2), det(b0, b1, x)}};
+    const double mn = std::min(w[0], std::min(w[1], w[2]));
+    if(mn > best_min) {
+      best_min = mn;
+      const double s = w[0] + w[1] + w[2];
+      best = Loc(f, {{std::max(0.0, w[0]) / s, std::max(0.0, w[1]) / s, std::max(0.0, w[2]) / s}});
+    }
+  }
+  return best;
+}
+
+} // namespace
+
+TEST_CASE("two tessellations of a sphere: the energy goes toward 4", "[optimization]") {
+  Pair p;
+  CIT::make_icosphere(p.a, 2);
+  CIT::make_sphere_with_faces(p.b, 300);
+  // the generators clear the meshes, property maps included
+  p.a_img = p.a.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
+  p.b_img = p.b.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
+  // turn B by an arbitrary rotation so that no vertex of one lies on an edge of the other
+  const double c = std::cos(0.3), s = std::sin(0.3), c2 = std::cos(0.7), s2 = std::sin(0.7);
+  for(auto v : vertices(p.b)) {
+    const K::Point_3 q = p.b.point(v);
+    const double x = c * q.x() - s * q.y(), y = s * q.x() + c * q.y(), z = q.z();
+    p.b.point(v) = K::Point_3(x, c2 * y - s2 * z, s2 * y + c2 * z);
+  }
+  // initial map: radial projection composed with a twist about z (angle 0.6 z), far from an
+  // isometry; B's vertices get the inverse twist
+  auto twist = [](const K::Point_3& q, double k) {
+    const double a = k * q.z(), c = std::cos(a), s = std::sin(a);
+    return K::Point_3(c * q.x() - s * q.y(), s * q.x() + c * q.y(), q.z());
+  };
+  for(auto v : vertices(p.a))
+    p.a_img[v] = radial_image(p.b, twist(p.a.point(v), 0.6));
+  for(auto v : vertices(p.b))
+    p.b_img[v] = radial_image(p.a, twist(p.b.point(v), -0.6));
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  const double E0 = cit.energy();
+  CIT::Optimization_settings st;
+  st.max_steps = 60;
+  st.initial_laplacian_weight = 1;
+  const CIT::Optimization_report r = run_optimizer(cit, st, p);
+  WARN("sphere tessellations: energy " << E0 << " -> " << cit.energy() << " in " << r.steps
+                                       << " steps (" << CIT::to_string(r.status) << ", "
+                                       << r.seconds << " s)");
+  REQUIRE(cit.energy() < E0);
+  REQUIRE(E0 > 4.05);
+  REQUIRE(cit.energy() - 4 < 0.1 * (E0 - 4));
+}
