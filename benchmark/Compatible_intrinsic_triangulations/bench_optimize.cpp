@@ -8,6 +8,7 @@
 // Usage: bench_optimize [--data-dir DIR] [--repetitions STEPS] [--sizes 50000]
 //   --repetitions: number of steps per case (default 20; 0: until converged)
 //   --threads: threads of the optimizer (line searches in parallel)
+//   --laplacian-weight W: initial Laplacian weight (default 1e9, the reference's)
 
 #include "bench_common.h"
 
@@ -20,6 +21,7 @@ namespace {
 std::vector<std::string> results;
 
 int threads = 1;
+double initial_laplacian_weight = 1e9;
 
 void run(
     const std::string& name, const Mesh& a, const Mesh& b, Image_map ai, Image_map bi, int steps) {
@@ -31,6 +33,7 @@ void run(
   CIT::Optimization_settings s;
   s.max_steps = steps > 0 ? steps : -1;
   s.threads = threads;
+  s.initial_laplacian_weight = initial_laplacian_weight;
   std::vector<double> step_seconds, builds;
   double last = 0;
   s.callback = [&](const CIT::Optimization_step& r) {
@@ -59,7 +62,15 @@ void run(
 } // namespace
 
 int main(int argc, char** argv) {
-  Options o = parse_options(argc, argv, "bench_optimize", {});
+  // --laplacian-weight W (initial wL) is this benchmark's own option
+  std::vector<char*> args;
+  for(int i = 0; i < argc; ++i) {
+    if(std::string(argv[i]) == "--laplacian-weight" && i + 1 < argc)
+      initial_laplacian_weight = std::atof(argv[++i]);
+    else
+      args.push_back(argv[i]);
+  }
+  Options o = parse_options(int(args.size()), args.data(), "bench_optimize", {});
   const int steps = o.repetitions == 5 ? 20 : o.repetitions; // 5 is the shared default
   threads = o.threads;
   {
