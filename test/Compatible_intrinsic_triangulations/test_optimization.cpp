@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Derivatives of the map energy and the optimizer (paper Sec. 6).
-#include "test_utils.h"
+#include "test_pairs.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
@@ -10,29 +10,8 @@
 #include <Eigen/Eigenvalues>
 
 using namespace cit_test;
-typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
-typedef Cit::Face_location Loc;
 
 namespace {
-
-struct Pair
-{
-  Mesh a, b;
-  Mesh::Property_map<Mesh::Vertex_index, Loc> a_img, b_img;
-  Pair() {
-    a_img = a.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
-    b_img = b.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
-  }
-};
-
-bool load_vase(Pair& p) {
-  if(!load_shared_mesh("vase/A-orig-refined.obj", p.a) ||
-     !load_shared_mesh("vase/B-orig-refined.obj", p.b))
-    return false;
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok);
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok);
-  return true;
-}
 
 // the energy of the faces around vertex v of `side` (the only ones that change when v moves)
 double star_energy(const Cit& c, int side, int v) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The overlay mesh, edge images and the pointwise map (paper Sec. 5), checked against
 // invariants that do not depend on how they are built.
-#include "test_utils.h"
+#include "test_pairs.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
@@ -15,8 +15,6 @@
 #include <cmath>
 
 using namespace cit_test;
-typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
-typedef Cit::Face_location Loc;
 typedef std::array<double, 3> V3;
 
 namespace {
@@ -27,25 +25,6 @@ V3 cross(const V3& a, const V3& b) {
 }
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double norm(const V3& a) { return std::sqrt(dot(a, a)); }
-
-struct Pair
-{
-  Mesh a, b;
-  Mesh::Property_map<Mesh::Vertex_index, Loc> a_img, b_img;
-  Pair() {
-    a_img = a.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
-    b_img = b.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
-  }
-};
-
-bool load_vase(Pair& p) {
-  if(!load_shared_mesh("vase/A-orig-refined.obj", p.a) ||
-     !load_shared_mesh("vase/B-orig-refined.obj", p.b))
-    return false;
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok);
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok);
-  return true;
-}
 
 double mesh_area(const Mesh& m) {
   double s = 0;
