@@ -5,10 +5,12 @@
 //  "energy_initial", "energy_final", "step_seconds_median", "cit_builds_per_step_median",
 //  "seconds"}, ...]}.
 //
-// Usage: bench_optimize [--data-dir DIR] [--repetitions STEPS] [--sizes 50000]
-//   --repetitions: number of steps per case (default 20; 0: until converged)
+// Usage: bench_optimize [--data-dir DIR] [--steps N] [--threads T] [--sizes 50000]
+//   --steps: accepted steps per case (default 20; 0: until converged)
 //   --threads: threads of the optimizer (line searches in parallel)
-//   --laplacian-weight W: initial Laplacian weight (default 1e9, the reference's)
+//   --laplacian-weight W: initial Laplacian weight (default 1, the library default; the
+//     reference uses 1e9)
+//   --history N: steps in the temporal smoothing (default 5; 0: none)
 
 #include "bench_common.h"
 
@@ -21,7 +23,8 @@ namespace {
 std::vector<std::string> results;
 
 int threads = 1;
-double initial_laplacian_weight = 1e9;
+double initial_laplacian_weight = 1;
+int history_size = 5;
 
 void run(
     const std::string& name, const Mesh& a, const Mesh& b, Image_map ai, Image_map bi, int steps) {
@@ -34,6 +37,8 @@ void run(
   s.max_steps = steps > 0 ? steps : -1;
   s.threads = threads;
   s.initial_laplacian_weight = initial_laplacian_weight;
+  s.history_size = history_size;
+  s.temporal_smoothing = history_size > 0;
   std::vector<double> step_seconds, builds;
   double last = 0;
   s.callback = [&](const CIT::Optimization_step& r) {
@@ -55,7 +60,13 @@ void run(
      << ", \"energy_final\": " << cit.energy()
      << ", \"step_seconds_median\": " << median(step_seconds)
      << ", \"cit_builds_per_step_median\": " << median(builds) << ", \"threads\": " << threads
-     << ", \"mode_switches\": " << rep.mode_switches << ", \"seconds\": " << rep.seconds << "}";
+     << ", \"mode_switches\": " << rep.mode_switches << ", \"history\": " << history_size
+     << ", \"history_resets\": " << rep.history_resets
+     << ", \"initial_laplacian_weight\": " << initial_laplacian_weight
+     << ", \"stage_seconds\": {\"derivatives\": " << rep.derivative_seconds
+     << ", \"directions\": " << rep.direction_seconds
+     << ", \"line_searches\": " << rep.line_search_seconds
+     << ", \"transport\": " << rep.transport_seconds << "}, \"seconds\": " << rep.seconds << "}";
   results.push_back(os.str());
 }
 
@@ -64,14 +75,18 @@ void run(
 int main(int argc, char** argv) {
   // --laplacian-weight W (initial wL) is this benchmark's own option
   std::vector<char*> args;
+  int steps = 20;
   for(int i = 0; i < argc; ++i) {
     if(std::string(argv[i]) == "--laplacian-weight" && i + 1 < argc)
       initial_laplacian_weight = std::atof(argv[++i]);
+    else if(std::string(argv[i]) == "--steps" && i + 1 < argc)
+      steps = std::max(0, std::atoi(argv[++i]));
+    else if(std::string(argv[i]) == "--history" && i + 1 < argc)
+      history_size = std::atoi(argv[++i]);
     else
       args.push_back(argv[i]);
   }
   Options o = parse_options(int(args.size()), args.data(), "bench_optimize", {});
-  const int steps = o.repetitions == 5 ? 20 : o.repetitions; // 5 is the shared default
   threads = o.threads;
   {
     Mesh a, b;

@@ -47,6 +47,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -384,6 +385,8 @@ struct Options
   long steps = -1;                     // optimizer steps; negative: until converged
   std::string checkpoint;              // --checkpoint FILE
   long checkpoint_every = 1;           // --checkpoint-every K
+  double laplacian_weight = -1;        // --laplacian-weight W; negative: the library default
+  long threads = 0;                    // --threads N; 0: all hardware threads (at most 3 used)
   std::string resume;                  // --resume FILE
   std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face
   std::array<std::string, 2> texture;  // --texture-a/-b: "", "checker" or an image file
@@ -450,6 +453,11 @@ options:
                       progress line per step goes to stderr (unless --quiet). Ctrl-C stops
                       after the current step and still writes every output (a second Ctrl-C
                       terminates at once)
+  --laplacian-weight W  initial weight of the Laplacian preconditioner (default 1 on the
+                      surfaces scaled to area 1; the reference implementation uses 1e9, which
+                      makes the first hundred steps nearly pure Laplacian smoothing)
+  --threads N         threads of the optimizer (the line searches of a second-order step run
+                      in parallel; results do not depend on N). Default: the hardware threads
   --checkpoint FILE   save the whole optimizer state to FILE every K accepted steps and at the
                       end (temporary file + rename: FILE is never left half written)
   --checkpoint-every K  steps between checkpoints (default 1)
@@ -641,6 +649,21 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
       error = value(v);
       if(error.empty() && !parse_count(v, o.steps))
         error = "--steps expects a non-negative integer, got '" + v + "'";
+    } else if(arg == "--laplacian-weight") {
+      std::string v;
+      error = value(v);
+      if(error.empty()) {
+        char* end = nullptr;
+        o.laplacian_weight = std::strtod(v.c_str(), &end);
+        if(v.empty() || *end != '\0' || !std::isfinite(o.laplacian_weight) ||
+           o.laplacian_weight < 0)
+          error = "--laplacian-weight expects a non-negative number, got '" + v + "'";
+      }
+    } else if(arg == "--threads") {
+      std::string v;
+      error = value(v);
+      if(error.empty() && (!parse_count(v, o.threads) || o.threads < 1))
+        error = "--threads expects a positive integer, got '" + v + "'";
     } else if(arg == "--checkpoint" || arg == "--resume") {
       error = value(arg == "--checkpoint" ? o.checkpoint : o.resume);
     } else if(arg == "--checkpoint-every") {
@@ -1594,6 +1617,10 @@ Run_result run_pair(const Pair_inputs& in,
     settings.checkpoint_file = opt.checkpoint;
     settings.checkpoint_interval = int(std::min<long>(opt.checkpoint_every, INT_MAX));
     settings.resume_file = opt.resume;
+    if(opt.laplacian_weight >= 0)
+      settings.initial_laplacian_weight = opt.laplacian_weight;
+    settings.threads = opt.threads > 0 ? int(std::min<long>(opt.threads, 64))
+                                       : int(std::max(1u, std::thread::hardware_concurrency()));
     settings.callback = [&](const CIT::Optimization_step& row) {
       const char* mode = row.first_order ? "first" : "second";
       csv << row.step << ',' << shortest(row.energy) << ',' << shortest(row.step_size) << ','

@@ -9,6 +9,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <random>
+
 using namespace cit_test;
 
 namespace {
@@ -150,6 +152,78 @@ TEST_CASE("energy gradient of the vase", "[optimization][data]") {
 
 namespace {
 
+// The temporal transport T of a displacement maps barycentric differentials at the old image
+// to those at the moved image (paper Sec. 6.2). Along a geodesic, stepping further by eps d
+// moves the end point by eps times the transported direction: so the derivative of the moved
+// image with respect to the step size, in the barycentrics of its face, must equal T d.
+void check_transport(Cit& cit, const char* name) {
+  const CIT::Optimization_settings settings;
+  CIT::internal::Optimizer<Cit> opt(cit, settings);
+  const int n = cit.triangulation(0).number_of_original_vertices() +
+                cit.triangulation(1).number_of_original_vertices();
+  Eigen::VectorXd d(2 * n);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for(int r = 0; r < 2 * n; ++r)
+    d[r] = u(rng);
+  const double eps = 1e-7;
+  CIT::internal::Optimizer<Cit>::Images y1, y2;
+  std::vector<Eigen::Matrix2d> T1, T2;
+  REQUIRE(opt.displace_for_testing(d, 1.0, y1, T1));
+  REQUIRE(opt.displace_for_testing(d, 1.0 + eps, y2, T2));
+  int checked = 0, crossed = 0;
+  double worst = 0;
+  for(int side = 0; side < 2; ++side) {
+    const int ns = cit.triangulation(side).number_of_original_vertices();
+    for(int i = 0; i < ns; ++i) {
+      const int k = side == 0 ? i : cit.triangulation(0).number_of_original_vertices() + i;
+      const Surface_point& p1 = y1[side][i];
+      const Surface_point& p2 = y2[side][i];
+      const Surface_point& p0 =
+          cit.core().tri[1 - side].location(cit.corresponding_vertex(side, i));
+      if(!p1.is_face() || !p2.is_face() || p1.element != p2.element || !p0.is_face())
+        continue;
+      if(*std::min_element(p1.coordinates.begin(), p1.coordinates.end()) < 0.01)
+        continue; // near a snap
+      const Eigen::Vector2d predicted = T1[k] * Eigen::Vector2d(d[2 * k], d[2 * k + 1]);
+      const Eigen::Vector2d measured((p2.coordinates[0] - p1.coordinates[0]) / eps,
+                                     (p2.coordinates[1] - p1.coordinates[1]) / eps);
+      worst = std::max(worst, (predicted - measured).norm() / std::max(1e-3, predicted.norm()));
+      ++checked;
+      if(p1.element != p0.element)
+        ++crossed;
+    }
+  }
+  WARN(name << ": transport checked at " << checked << " images (" << crossed
+            << " moved to another face), worst relative error " << worst);
+  REQUIRE(checked > n / 2);
+  REQUIRE(crossed > 50);
+  REQUIRE(worst < 1e-4);
+}
+
+} // namespace
+
+TEST_CASE("temporal transport follows the displacement", "[optimization]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 1500;
+  Pair p;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  check_transport(cit, "genus 1");
+}
+
+TEST_CASE("temporal transport on the vase", "[optimization][data]") {
+  Pair p;
+  if(!load_vase(p))
+    return;
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  check_transport(cit, "vase");
+}
+
+namespace {
+
 // runs the optimizer and checks what every run must satisfy
 CIT::Optimization_report
 run_optimizer(Cit& cit, const CIT::Optimization_settings& s, const Pair& p) {
@@ -194,6 +268,34 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
                                << CIT::to_string(r.status));
   REQUIRE(r.steps > 0);
   REQUIRE(cit.energy() < E0);
+}
+
+TEST_CASE("ten optimizer steps on the vase lower the energy", "[optimization][data]") {
+  Pair p;
+  if(!load_vase(p))
+    return;
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  const double E0 = cit.energy();
+  CIT::Optimization_settings s;
+  s.max_steps = 10;
+  s.threads = 2;
+  const CIT::Optimization_report r = run_optimizer(cit, s, p);
+  WARN("vase: energy " << E0 << " -> " << cit.energy() << " in " << r.steps << " steps, "
+                       << r.cit_builds << " CIT builds, " << r.seconds << " s, status "
+                       << CIT::to_string(r.status) << ", history resets " << r.history_resets);
+  REQUIRE(r.steps == 10);
+  REQUIRE(r.status == CIT::Optimization_report::MAX_STEPS);
+  // the initial map has 10.4458; ten steps take it well below (measured: about 6)
+  REQUIRE(cit.energy() < 0.8 * E0);
+  // the optimized images reload to the same CIT
+  Cit again(p.a, p.b);
+  std::array<std::vector<Surface_point>, 2> images;
+  for(int side = 0; side < 2; ++side)
+    for(int i = 0; i < cit.triangulation(side).number_of_original_vertices(); ++i)
+      images[side].push_back(cit.built_from(side, i));
+  REQUIRE(again.initialize_from_points(images, cit.initialization_options()) == CIT::OK);
+  REQUIRE(again.energy() == Approx(cit.energy()).epsilon(1e-12));
 }
 
 TEST_CASE("anchors stay fixed during optimization", "[optimization]") {

@@ -27,7 +27,7 @@ struct Optimization_step
 
 /// \ingroup PkgCITRef
 /// holds the knobs of `Compatible_intrinsic_triangulation_3::optimize()` (paper Sec. 6). The
-/// defaults are those of the reference implementation.
+/// defaults are those of the reference implementation except `initial_laplacian_weight`.
 struct Optimization_settings
 {
   /// the largest number of accepted steps; negative: until converged
@@ -38,8 +38,12 @@ struct Optimization_settings
   double energy_decrease_threshold = 1e-5;
   /// the Armijo constant of the backtracking line search
   double armijo = 1e-6;
-  /// the initial weight `wL` of the Laplacian preconditioner (paper Eq. 3)
-  double initial_laplacian_weight = 1e9;
+  /// the initial weight `wL` of the Laplacian preconditioner (paper Eq. 3). Both surfaces are
+  /// scaled to area 1, so that 1 balances the Hessian and the Laplacian term whatever the size
+  /// of the meshes. The reference implementation starts at 1e9: then the first hundred steps
+  /// or so are nearly pure Laplacian smoothing (`wL` falls by at most `laplacian_weight_factor`
+  /// per step), which converges far more slowly (see the manual).
+  double initial_laplacian_weight = 1;
   /// each second-order step tries `wL * factor^l` for l = -1, 0, 1 and keeps the best
   double laplacian_weight_factor = 1.2;
   /// the factor by which the maximum step grows or shrinks while it is searched
@@ -51,6 +55,13 @@ struct Optimization_settings
   /// an image whose smallest barycentric coordinate falls below this value after a step is
   /// moved onto the edge (as the reference does when it loads images)
   double snap_threshold = 0.005;
+  /// temporal smoothing (paper Sec. 6.2): the descent direction uses the gradient and Hessian
+  /// summed with those of the last `history_size` accepted steps, weighted 1/2, 1/4, ...,
+  /// transported to the current frames along the paths the images travelled. The history is
+  /// cleared whenever it would give a direction that is not a descent direction.
+  bool temporal_smoothing = true;
+  /// the number of previous steps in the temporal smoothing
+  int history_size = 5;
   /// the largest number of CITs built in one line search before it gives up
   int max_line_search_trials = 200;
   /// the number of threads: the line searches of one second-order step (one per Laplacian
@@ -86,11 +97,20 @@ struct Optimization_report
     RESUME_FAILED,    ///< the checkpoint to resume from could not be read or does not fit
     CHECKPOINT_FAILED ///< a checkpoint could not be written
   };
-  Status status = NOT_COMPATIBLE;      ///< why it stopped
-  int steps = 0;                       ///< accepted steps
-  int mode_switches = 0;               ///< switches between second- and first-order mode
-  int cit_builds = 0;                  ///< CITs built in total
-  double seconds = 0;                  ///< total time
+  Status status = NOT_COMPATIBLE; ///< why it stopped
+  int steps = 0;                  ///< accepted steps
+  int mode_switches = 0;          ///< switches between second- and first-order mode
+  int cit_builds = 0;             ///< CITs built in total
+  double seconds = 0;             ///< total time
+  int history_resets = 0;         ///< times the temporal-smoothing history was cleared
+  /// seconds spent in this run on the derivatives and the preconditioner
+  double derivative_seconds = 0;
+  /// seconds spent on the descent directions (factorization and solves)
+  double direction_seconds = 0;
+  /// seconds spent in the line searches (CIT builds), wall time
+  double line_search_seconds = 0;
+  /// seconds spent on the temporal transport of the history
+  double transport_seconds = 0;
   std::vector<Optimization_step> rows; ///< row 0: initial state, then one per accepted step
   std::string message;                 ///< a readable summary
 };

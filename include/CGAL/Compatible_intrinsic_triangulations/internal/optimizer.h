@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -45,10 +46,12 @@ class Optimizer
 {
   typedef typename Cit::Traits::Layout_kernel LK;
   typedef Signpost_core<LK> Tri;
-  typedef std::array<std::vector<Surface_point>, 2> Images;
   typedef Eigen::SparseMatrix<double> Sparse;
 
 public:
+  /// vertex images: of A's vertices on B, of B's vertices on A
+  typedef std::array<std::vector<Surface_point>, 2> Images;
+
   Optimizer(Cit& cit, const Optimization_settings& settings)
     : m_cit(cit)
     , m_set(settings) {}
@@ -154,6 +157,11 @@ public:
       successes = 0;
       m_smax = -1; // re-estimated for the new mode
     }
+    report.derivative_seconds = m_stage_seconds[0];
+    report.direction_seconds = m_stage_seconds[1];
+    report.line_search_seconds = m_stage_seconds[2];
+    report.transport_seconds = m_stage_seconds[3];
+    report.history_resets = m_history_resets;
     if(checkpoint_failed)
       return report;
     if(last_checkpoint != report.steps && !checkpoint())
@@ -163,6 +171,27 @@ public:
                      std::to_string(report.steps) + " steps, energy " +
                      std::to_string(m_cit.energy());
     return report;
+  }
+
+  /// testing hook: the images of the current CIT displaced by s d (d: two barycentric
+  /// variables per input vertex, A then B) and the temporal transports T of the displacement
+  /// (per input vertex, from the barycentric frame of its image to that of the moved image)
+  bool displace_for_testing(const Eigen::VectorXd& d,
+                            double s,
+                            Images& moved,
+                            std::vector<Eigen::Matrix2d>& T) {
+    m_n = {{m_cit.triangulation(0).number_of_original_vertices(),
+            m_cit.triangulation(1).number_of_original_vertices()}};
+    Map_derivatives D;
+    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D);
+    m_fixed = D.fixed;
+    const Images x = images(m_cit);
+    build_preconditioner(D, x);
+    std::vector<double> rotation;
+    if(!displace(x, d, s, moved, &rotation))
+      return false;
+    T = transports(x, moved, moved, rotation);
+    return true;
   }
 
 private:
@@ -180,6 +209,15 @@ private:
     std::snprintf(buf, sizeof(buf), "%a", x);
     os << buf;
   }
+  template <class T>
+  static void write_raw(std::ostream& os, const T* data, std::size_t count) {
+    os.write(reinterpret_cast<const char*>(data), std::streamsize(count * sizeof(T)));
+  }
+  template <class T>
+  static bool read_raw(std::istream& is, T* data, std::size_t count) {
+    is.read(reinterpret_cast<char*>(data), std::streamsize(count * sizeof(T)));
+    return bool(is);
+  }
   static bool read_hex(std::istream& is, double& x) {
     std::string tok;
     if(!(is >> tok))
@@ -196,13 +234,13 @@ private:
                        std::string& error) const {
     const std::string tmp = file + ".tmp";
     {
-      std::ofstream os(tmp);
+      std::ofstream os(tmp, std::ios::binary);
       if(!os) {
         error = "cannot write the checkpoint " + tmp;
         return false;
       }
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 1\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+      os << "cit-optimizer-checkpoint 2\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
          << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
@@ -214,8 +252,8 @@ private:
       os << ' ';
       write_hex(os, m_smax);
       os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
-         << report.mode_switches << ' ' << report.cit_builds << "\nrows " << report.rows.size()
-         << '\n';
+         << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << "\nrows "
+         << report.rows.size() << '\n';
       for(const Optimization_step& r : report.rows) {
         os << r.step << ' ';
         write_hex(os, r.energy);
@@ -238,6 +276,18 @@ private:
           }
           os << '\n';
         }
+      // the temporal-smoothing history, in the current frames: binary (little-endian doubles
+      // and 32-bit indices of the compressed column storage)
+      os << "history " << m_history.size() << '\n';
+      for(const History_entry& h : m_history) {
+        const Sparse& H = h.hessian;
+        os << "entry " << h.gradient.size() << ' ' << H.nonZeros() << '\n';
+        write_raw(os, h.gradient.data(), std::size_t(h.gradient.size()));
+        write_raw(os, H.outerIndexPtr(), std::size_t(H.outerSize()) + 1);
+        write_raw(os, H.innerIndexPtr(), std::size_t(H.nonZeros()));
+        write_raw(os, H.valuePtr(), std::size_t(H.nonZeros()));
+        os << '\n';
+      }
       os << "end\n";
       if(!os) {
         error = "cannot write the checkpoint " + tmp;
@@ -255,7 +305,7 @@ private:
                        State& st,
                        Optimization_report& report,
                        std::string& error) {
-    std::ifstream is(file);
+    std::ifstream is(file, std::ios::binary);
     if(!is) {
       error = file + ": cannot open the checkpoint";
       return false;
@@ -266,8 +316,8 @@ private:
     };
     std::string tag;
     int version = 0;
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version != 1)
-      return bad("not an optimizer checkpoint (version 1)");
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version != 2)
+      return bad("not an optimizer checkpoint (version 2)");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -285,7 +335,7 @@ private:
     if(!(is >> tag >> report.steps) || tag != "state" || !read_hex(is, st.wL) ||
        !read_hex(is, m_smax) ||
        !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
-         report.cit_builds))
+         report.cit_builds >> m_history_resets))
       return bad("bad state line");
     st.first_order = first_order != 0;
     std::size_t nrows = 0;
@@ -320,6 +370,33 @@ private:
           return bad("an image refers to a missing element");
       }
     }
+    std::size_t nhistory = 0;
+    if(!(is >> tag >> nhistory) || tag != "history" || nhistory > 1000)
+      return bad("bad history line");
+    std::deque<History_entry> history(nhistory);
+    const int N = 2 * (m_n[0] + m_n[1]);
+    for(History_entry& h : history) {
+      long rows = 0, nnz = 0;
+      if(!(is >> tag >> rows >> nnz) || tag != "entry" || rows != N || nnz < 0 ||
+         nnz > long(N) * N || is.get() != '\n')
+        return bad("bad history entry");
+      h.gradient.resize(N);
+      std::vector<int> outer(std::size_t(N) + 1), inner(nnz);
+      std::vector<double> values(nnz);
+      if(!read_raw(is, h.gradient.data(), std::size_t(N)) ||
+         !read_raw(is, outer.data(), outer.size()) || !read_raw(is, inner.data(), inner.size()) ||
+         !read_raw(is, values.data(), values.size()))
+        return bad("truncated history entry");
+      if(outer[0] != 0 || outer[N] != nnz)
+        return bad("inconsistent history entry");
+      for(int c = 0; c < N; ++c)
+        if(outer[c + 1] < outer[c])
+          return bad("inconsistent history entry");
+      for(int r : inner)
+        if(r < 0 || r >= N)
+          return bad("inconsistent history entry");
+      h.hessian = Eigen::Map<const Sparse>(N, N, nnz, outer.data(), inner.data(), values.data());
+    }
     if(!(is >> tag) || tag != "end")
       return bad("truncated checkpoint");
     if(m_cit.initialize_from_points(images, o) != OK)
@@ -327,6 +404,7 @@ private:
     if(m_cit.energy() != report.rows.back().energy)
       return bad("the rebuilt CIT has energy " + std::to_string(m_cit.energy()) +
                  " instead of the saved " + std::to_string(report.rows.back().energy));
+    m_history = std::move(history);
     return true;
   }
 
@@ -510,9 +588,32 @@ private:
   }
 
   // ---------------------------------------------------------------- displacement and trials
-  // the images moved by s * d; false if an image would land on an input vertex
-  bool displace(const Images& x, const Eigen::VectorXd& d, double s, Images& out) const {
+  // the rotation angle from the frame of input face F to that of face G, equal to F or sharing
+  // an edge with it; false otherwise
+  static bool face_frame_rotation(const Tri& S, int F, int G, double& angle) {
+    if(F == G) {
+      angle = 0;
+      return true;
+    }
+    const int E = S.shared_input_edge(F, G);
+    if(E == null_index)
+      return false;
+    angle = S.edge_to_face_angle(E, G, S.face_to_edge_angle(F, E, 0.0));
+    return true;
+  }
+
+  // the images moved by s * d; false if an image would land on an input vertex. If `rotation`
+  // is not null, it receives per input vertex the angle by which the geodesic along which the
+  // image moved turns tangent vectors from the frame of its old variable face to that of its
+  // new one (the parallel transport of temporal smoothing).
+  bool displace(const Images& x,
+                const Eigen::VectorXd& d,
+                double s,
+                Images& out,
+                std::vector<double>* rotation = nullptr) const {
     out = x;
+    if(rotation)
+      rotation->assign(m_n[0] + m_n[1], 0.0);
     for(int side = 0; side < 2; ++side) {
       const Tri& Q = m_cit.core().tri[1 - side];
       const Triangulation& I = Q.input();
@@ -525,11 +626,21 @@ private:
         const double len = v.norm();
         const Surface_point& p = x[side][i];
         Surface_point q = p;
+        // the direction of travel in the frame of the current face of the image
+        int face = variable_face(I, p);
+        double turn = 0;
         if(len > 0) {
-          double angle = std::atan2(v[1], v[0]);
-          if(p.is_edge())
-            angle = Q.face_to_edge_angle(I.face(2 * p.element), p.element, angle);
-          q = Q.trace_on_input(p, angle, len).end;
+          const double a_start = std::atan2(v[1], v[0]);
+          const double angle =
+              p.is_edge() ? Q.face_to_edge_angle(face, p.element, a_start) : a_start;
+          const Trace_result tr = Q.trace_on_input(p, angle, len);
+          q = tr.end;
+          if(q.is_vertex() || !q.is_finite())
+            return false;
+          face = variable_face(I, q);
+          const double a_end = q.is_edge() ? Q.edge_to_face_angle(q.element, face, tr.arrival_angle)
+                                           : tr.arrival_angle;
+          turn = a_end - a_start;
         }
         // snap near-edge images onto the edge, as the reference does when it reads images, so
         // that images written and read back give the same CIT
@@ -548,6 +659,12 @@ private:
         q = Tri::reduce(I, q);
         if(q.is_vertex() || !q.is_finite())
           return false;
+        if(rotation) {
+          double across = 0;
+          if(face_frame_rotation(Q, face, variable_face(I, q), across))
+            turn += across;
+          (*rotation)[k] = turn;
+        }
         out[side][i] = q;
       }
     }
@@ -588,25 +705,25 @@ private:
     return m;
   }
 
-  // line search along w.d: the largest feasible step from w.smax up or down, then Armijo
-  // backtracking; on success w.kept holds the new CIT, w.s and w.E its step and energy
+  // line search along w.d (paper Sec. 6.3): the largest feasible step from w.smax (grown or
+  // shrunk by the maximum-step factor), then backtracking until the Armijo condition holds.
+  // Unlike the reference, which shortens the step by a constant factor, the next step
+  // minimizes the quadratic through E(0), the slope and E(s), clamped to
+  // [0.1 s, backtracking_factor * s]: far fewer CITs are built when the accepted step is much
+  // shorter than the largest feasible one. (Stopping the growth as soon as the energy rises
+  // was tried too: it builds fewer CITs per step but the steps are so much shorter that the
+  // vase needs about twice the time.) On success w.kept holds the new CIT, w.s and w.E its
+  // step and energy, w.smax the largest feasible step.
   void line_search(Search& w, const Images& x, double E0) const {
     const double factor = m_set.max_step_factor;
     const double dnorm = w.d.norm();
+    auto armijo = [&](double step, double energy) {
+      return std::isfinite(energy) && energy < E0 + m_set.armijo * step * w.slope;
+    };
     double s = w.smax;
     double E = trial(w, x, s);
     int budget = m_set.max_line_search_trials;
-    if(std::isfinite(E)) { // up: grow while feasible
-      keep(w);
-      while(--budget > 0) {
-        const double E2 = trial(w, x, s * factor);
-        if(!std::isfinite(E2))
-          break;
-        s *= factor;
-        E = E2;
-        keep(w);
-      }
-    } else { // down: shrink until feasible
+    if(!std::isfinite(E)) { // down to the largest feasible step
       while(--budget > 0 && !std::isfinite(E)) {
         s /= factor;
         if(s * dnorm < 1e-30)
@@ -616,12 +733,24 @@ private:
       if(!std::isfinite(E))
         return;
       keep(w);
+      w.smax = s;
+    } else {
+      keep(w);
+      w.smax = s;
+      while(--budget > 0) { // up to the largest feasible step
+        const double E2 = trial(w, x, s * factor);
+        if(!std::isfinite(E2))
+          break;
+        s *= factor;
+        E = E2;
+        keep(w);
+      }
+      w.smax = s;
     }
-    w.smax = s;
-    // Armijo backtracking; the first candidate is the maximum step, already built (kept)
+    // backtracking; the first candidate is the largest feasible step, already built (kept)
     double prev_E = std::numeric_limits<double>::quiet_NaN();
     for(; budget > 0; --budget) {
-      if(std::isfinite(E) && E < E0 + m_set.armijo * s * w.slope) {
+      if(armijo(s, E)) {
         w.s = s;
         w.E = E;
         w.ok = true;
@@ -629,9 +758,15 @@ private:
       }
       if(std::isfinite(E) && E == prev_E)
         return; // no change any more
-      if(std::isfinite(E))
+      double next = m_set.backtracking_factor * s;
+      if(std::isfinite(E)) {
         prev_E = E;
-      s *= m_set.backtracking_factor;
+        // minimizer of q(t) = E0 + slope t + c t^2 with q(s) = E
+        const double c = (E - E0 - w.slope * s) / (s * s);
+        if(c > 0)
+          next = std::max(0.1 * s, std::min(next, -w.slope / (2 * c)));
+      }
+      s = next;
       if(s * dnorm < 1e-30)
         return;
       E = trial(w, x, s);
@@ -640,63 +775,204 @@ private:
     }
   }
 
+  // ---------------------------------------------------------------- directions
+  // solves K x = b by conjugate gradients preconditioned with the factorization M of a matrix
+  // close to K (K = H + c wL P and M of H + wL P: the condition number of M^-1 K is at most
+  // max(c, 1/c)); false if the relative residual does not reach `tolerance`
+  template <class Solver, class Apply>
+  static bool preconditioned_cg(const Apply& K,
+                                const Solver& M,
+                                const Eigen::VectorXd& b,
+                                Eigen::VectorXd& x,
+                                double tolerance,
+                                int max_iterations) {
+    x = M.solve(b);
+    const double bnorm = b.norm();
+    if(bnorm == 0)
+      return true;
+    Eigen::VectorXd r = b - K(x);
+    Eigen::VectorXd z = M.solve(r);
+    Eigen::VectorXd p = z;
+    double rz = r.dot(z);
+    for(int it = 0; it < max_iterations; ++it) {
+      if(r.norm() <= tolerance * bnorm)
+        return true;
+      const Eigen::VectorXd Kp = K(p);
+      const double pKp = p.dot(Kp);
+      if(!(pKp > 0))
+        return false;
+      const double alpha = rz / pKp;
+      x += alpha * p;
+      r -= alpha * Kp;
+      z = M.solve(r);
+      const double rz_new = r.dot(z);
+      p = z + (rz_new / rz) * p;
+      rz = rz_new;
+    }
+    return r.norm() <= tolerance * bnorm;
+  }
+
+  // the smoothed gradient and Hessian: g + sum_k 2^-k g_k (paper Sec. 6.2, history newest
+  // first, already transported to the current frames)
+  void smoothed(const Map_derivatives& D, Eigen::VectorXd& gs, Sparse& Hs) const {
+    gs = D.gradient;
+    Hs = D.hessian;
+    double w = 1;
+    for(const History_entry& h : m_history) {
+      w *= 0.5;
+      gs += w * h.gradient;
+      Hs += w * h.hessian;
+    }
+  }
+
+  // ---------------------------------------------------------------- temporal transport
+  // the temporal transports T = S_new^-1 R S_old per input vertex (A then B): barycentric
+  // differentials at the images x_old to those at x_new, where the images moved along
+  // geodesics to x_moved (turning tangent frames by `rotation`) and the CIT may have moved them
+  // a little further, into a neighbouring face (x_new). Fixed vertices: the identity.
+  std::vector<Eigen::Matrix2d> transports(const Images& x_old,
+                                          const Images& x_moved,
+                                          const Images& x_new,
+                                          const std::vector<double>& rotation) {
+    std::vector<Eigen::Matrix2d> T(m_n[0] + m_n[1], Eigen::Matrix2d::Identity());
+    for(int side = 0; side < 2; ++side) {
+      const Tri& Q = m_cit.core().tri[1 - side];
+      const Triangulation& I = Q.input();
+      for(int i = 0; i < m_n[side]; ++i) {
+        const int k = side == 0 ? i : m_n[0] + i;
+        if(m_fixed[k])
+          continue;
+        const int F_old = variable_face(I, x_old[side][i]);
+        const int F_new = variable_face(I, x_new[side][i]);
+        double turn = rotation[k], across = 0;
+        if(face_frame_rotation(Q, variable_face(I, x_moved[side][i]), F_new, across))
+          turn += across;
+        else
+          ++m_transport_failures;
+        T[k] = barycentric_to_tangent(I, F_new, 1.0).inverse() * rotation_2(turn) *
+               barycentric_to_tangent(I, F_old, 1.0);
+      }
+    }
+    return T;
+  }
+
+  // moves the history to the frames of the current CIT: g <- T^-T g and H <- T^-T H T^-1
+  void transport_history(const Images& x_old, const std::vector<double>& rotation) {
+    if(m_history.empty())
+      return;
+    const std::vector<Eigen::Matrix2d> T = transports(x_old, m_moved, images(m_cit), rotation);
+    const int N = 2 * int(T.size());
+    std::vector<Eigen::Triplet<double>> Tt;
+    Tt.reserve(4 * T.size());
+    for(std::size_t k = 0; k < T.size(); ++k) {
+      const Eigen::Matrix2d Tinv = T[k].inverse();
+      for(int a = 0; a < 2; ++a)
+        for(int b = 0; b < 2; ++b)
+          Tt.emplace_back(2 * int(k) + a, 2 * int(k) + b, Tinv(a, b));
+    }
+    Sparse Ti(N, N);
+    Ti.setFromTriplets(Tt.begin(), Tt.end());
+    const Sparse TiT = Ti.transpose();
+    for(History_entry& h : m_history) {
+      h.gradient = TiT * h.gradient;
+      h.hessian = Sparse(TiT * h.hessian * Ti);
+      h.hessian.makeCompressed();
+    }
+  }
+
   // one step; on success m_cit holds the new CIT
   bool step(bool first_order, double& wL, double& step_size) {
+    using Clock = std::chrono::steady_clock;
+    auto seconds_since = [](Clock::time_point t) {
+      return std::chrono::duration<double>(Clock::now() - t).count();
+    };
+    auto t = Clock::now();
     Map_derivatives D;
     compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D);
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
+    m_stage_seconds[0] += seconds_since(t);
     const double E0 = m_cit.energy();
     const Eigen::VectorXd& g = D.gradient;
+    const int nk = m_n[0] + m_n[1];
 
     std::vector<int> ls;
     if(first_order || wL == 0)
       ls = {0};
     else
       ls = {-1, 0, 1};
-    // one search per l, each with its own factorization and CIT objects, in parallel threads
-    // if asked (the results do not depend on the number of threads)
     std::vector<Search> searches(ls.size());
-    const Sparse pattern = first_order ? Sparse() : Sparse(D.hessian + m_P);
-    // the first maximum-step estimate needs a direction: l = 0 (or the first-order one)
-    auto direction = [&](Search& w, int l) {
+    std::vector<char> usable(ls.size(), 0);
+    // the directions: one factorization of H + wL P per step (l = 0); the other Laplacian
+    // weights by conjugate gradients preconditioned with it. With history, a direction that
+    // is not a descent direction for the current energy clears the history (as the reference).
+    t = Clock::now();
+    for(;;) {
+      Eigen::VectorXd gs;
+      Sparse Hs;
+      smoothed(D, gs, Hs);
       if(first_order) {
-        w.d = -g;
+        searches[0].d = -gs;
       } else {
-        Eigen::SimplicialLDLT<Sparse> solver;
-        solver.analyzePattern(pattern);
-        const Sparse K = D.hessian + (wL * std::pow(m_set.laplacian_weight_factor, l)) * m_P;
-        solver.factorize(K);
-        if(solver.info() != Eigen::Success)
-          return false;
-        w.d = solver.solve(-g);
-        if(solver.info() != Eigen::Success || !w.d.allFinite())
-          return false;
+        const Sparse K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
+        Eigen::SimplicialLDLT<Sparse> solver(K0);
+        for(std::size_t q = 0; q < ls.size(); ++q) {
+          Search& w = searches[q];
+          w.d.resize(0);
+          if(solver.info() != Eigen::Success)
+            continue;
+          if(ls[q] == 0) {
+            w.d = solver.solve(-gs);
+            if(solver.info() != Eigen::Success)
+              w.d.resize(0);
+            continue;
+          }
+          const double c = wL * (std::pow(m_set.laplacian_weight_factor, ls[q]) - 1);
+          auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+            return K0 * v + c * (m_P * v);
+          };
+          if(!preconditioned_cg(K, solver, Eigen::VectorXd(-gs), w.d, 1e-12, 200)) {
+            // far from l = 0 (should not happen): factorize this matrix too
+            Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c * m_P));
+            w.d = own.solve(-gs);
+            if(own.info() != Eigen::Success)
+              w.d.resize(0);
+          }
+        }
       }
-      for(int k = 0; k < m_n[0] + m_n[1]; ++k)
-        if(m_fixed[k])
-          w.d[2 * k] = w.d[2 * k + 1] = 0;
-      w.slope = g.dot(w.d);
-      return w.slope < 0;
-    };
-    std::vector<char> have_direction(ls.size(), 0);
-    if(m_smax <= 0) {
-      const std::size_t q0 = ls.size() / 2; // l = 0
-      have_direction[q0] = 1;
-      if(direction(searches[q0], ls[q0])) {
-        const double m = max_tangent_length(searches[q0].d);
-        m_smax = m > 0 ? 0.01 / m : 1;
-      } else {
-        m_smax = 1;
-        have_direction[q0] = 2; // computed, unusable
+      bool descent = true;
+      const bool consistent = g.dot(gs) >= 0;
+      for(std::size_t q = 0; q < ls.size(); ++q) {
+        Search& w = searches[q];
+        usable[q] = 0;
+        if(w.d.size() != g.size() || !w.d.allFinite())
+          continue;
+        for(int k = 0; k < nk; ++k)
+          if(m_fixed[k])
+            w.d[2 * k] = w.d[2 * k + 1] = 0;
+        w.slope = g.dot(w.d);
+        usable[q] = w.slope < 0 && consistent;
+        descent = descent && usable[q];
       }
+      if(descent || m_history.empty())
+        break;
+      m_history.clear();
+      ++m_history_resets;
     }
+    m_stage_seconds[1] += seconds_since(t);
+    // the maximum step is carried between steps as the largest displacement of an image
+    // (s d_max, on the surfaces scaled to area 1), so that it does not depend on the scale of
+    // the direction; after a start or a mode switch it is 0.01 (the paper's s = 0.01 / d_max)
+    if(m_smax <= 0)
+      m_smax = 0.01;
+    t = Clock::now();
     auto run_search = [&](std::size_t q) {
       Search& w = searches[q];
-      if(have_direction[q] == 2 || (have_direction[q] == 0 && !direction(w, ls[q])))
+      if(!usable[q])
         return;
-      w.smax = m_smax;
+      const double m = max_tangent_length(w.d);
+      w.smax = m > 0 ? m_smax / m : 1;
       w.trial.reset(new Cit(m_cit));
       w.kept.reset(new Cit(m_cit));
       line_search(w, x, E0);
@@ -709,15 +985,16 @@ private:
           run_search(q);
       };
       std::vector<std::thread> pool;
-      for(std::size_t t = 1; t < workers; ++t)
+      for(std::size_t k = 1; k < workers; ++k)
         pool.emplace_back(work);
       work();
-      for(std::thread& t : pool)
-        t.join();
+      for(std::thread& th : pool)
+        th.join();
     } else {
       for(std::size_t q = 0; q < ls.size(); ++q)
         run_search(q);
     }
+    m_stage_seconds[2] += seconds_since(t);
     int best = -1;
     for(std::size_t q = 0; q < ls.size(); ++q) {
       m_builds += searches[q].builds;
@@ -726,13 +1003,33 @@ private:
     }
     if(best < 0)
       return false;
-    m_cit = *searches[best].kept;
-    m_smax = searches[best].smax;
-    step_size = searches[best].s;
+    t = Clock::now();
+    const Search& w = searches[best];
+    // the history gains the current derivatives and moves with the images
+    std::vector<double> rotation;
+    if(m_set.temporal_smoothing && m_set.history_size > 0) {
+      displace(x, w.d, w.s, m_moved, &rotation);
+      m_history.push_front(History_entry{D.gradient, D.hessian});
+      while(int(m_history.size()) > m_set.history_size)
+        m_history.pop_back();
+    }
+    m_cit = *w.kept;
+    if(!m_history.empty())
+      transport_history(x, rotation);
+    m_stage_seconds[3] += seconds_since(t);
+    m_smax = w.smax * max_tangent_length(w.d);
+    step_size = w.s;
     if(!first_order)
       wL *= std::pow(m_set.laplacian_weight_factor, ls[best]);
     return true;
   }
+
+  struct History_entry
+  {
+    Eigen::VectorXd gradient;
+    Sparse hessian;
+  };
+
   Cit& m_cit;
   const Optimization_settings& m_set;
   std::array<int, 2> m_n{{0, 0}};
@@ -742,6 +1039,11 @@ private:
   double m_smax = -1;
   int m_builds = 0;
   int m_transport_failures = 0;
+  int m_history_resets = 0;
+  std::deque<History_entry> m_history; // newest first, in the frames of the current CIT
+  Images m_moved;                      // the images of the accepted step before the CIT build
+  // seconds in: derivatives and preconditioner, directions, line searches, history transport
+  std::array<double, 4> m_stage_seconds{{0, 0, 0, 0}};
 };
 
 } // namespace internal
