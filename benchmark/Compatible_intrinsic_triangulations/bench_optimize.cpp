@@ -11,6 +11,7 @@
 //   --laplacian-weight W: initial Laplacian weight (default 1, the library default; the
 //     reference uses 1e9)
 //   --history N: steps in the temporal smoothing (default 5; 0: none)
+//   --threshold E: energy decrease below which a step counts as unsuccessful (default 1e-5)
 
 #include "bench_common.h"
 
@@ -25,6 +26,7 @@ std::vector<std::string> results;
 int threads = 1;
 double initial_laplacian_weight = 1;
 int history_size = 5;
+double energy_threshold = 1e-5;
 
 void run(
     const std::string& name, const Mesh& a, const Mesh& b, Image_map ai, Image_map bi, int steps) {
@@ -38,6 +40,7 @@ void run(
   s.threads = threads;
   s.initial_laplacian_weight = initial_laplacian_weight;
   s.history_size = history_size;
+  s.energy_decrease_threshold = energy_threshold;
   s.temporal_smoothing = history_size > 0;
   std::vector<double> step_seconds, builds;
   double last = 0;
@@ -54,6 +57,7 @@ void run(
   const double E0 = cit.energy();
   const CIT::Optimization_report rep = cit.optimize(s);
   std::ostringstream os;
+  os.precision(10);
   os << "{\"case\": \"" << name << "\", \"faces_a\": " << num_faces(a)
      << ", \"faces_b\": " << num_faces(b) << ", \"steps\": " << rep.steps << ", \"status\": \""
      << CIT::to_string(rep.status) << "\", \"energy_initial\": " << E0
@@ -63,6 +67,7 @@ void run(
      << ", \"mode_switches\": " << rep.mode_switches << ", \"history\": " << history_size
      << ", \"history_resets\": " << rep.history_resets
      << ", \"initial_laplacian_weight\": " << initial_laplacian_weight
+     << ", \"energy_decrease_threshold\": " << energy_threshold
      << ", \"stage_seconds\": {\"derivatives\": " << rep.derivative_seconds
      << ", \"directions\": " << rep.direction_seconds
      << ", \"line_searches\": " << rep.line_search_seconds
@@ -81,6 +86,8 @@ int main(int argc, char** argv) {
       initial_laplacian_weight = std::atof(argv[++i]);
     else if(std::string(argv[i]) == "--steps" && i + 1 < argc)
       steps = std::max(0, std::atoi(argv[++i]));
+    else if(std::string(argv[i]) == "--threshold" && i + 1 < argc)
+      energy_threshold = std::atof(argv[++i]);
     else if(std::string(argv[i]) == "--history" && i + 1 < argc)
       history_size = std::atoi(argv[++i]);
     else

@@ -141,6 +141,23 @@ TEST_CASE("energy gradient of generated pairs", "[optimization]") {
   check_gradient(cit, "genus 1");
 }
 
+TEST_CASE("map derivatives do not depend on the number of threads", "[optimization]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 1500;
+  Pair p;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  CIT::internal::Map_derivatives one, four;
+  CIT::internal::compute_map_derivatives(cit.core(), 1e-10, one, 1);
+  CIT::internal::compute_map_derivatives(cit.core(), 1e-10, four, 4);
+  REQUIRE(one.energy == four.energy);
+  REQUIRE(one.energy == Approx(cit.energy()).epsilon(1e-12));
+  REQUIRE((one.gradient - four.gradient).norm() == 0);
+  REQUIRE(one.hessian.nonZeros() == four.hessian.nonZeros());
+  REQUIRE(Eigen::SparseMatrix<double>(one.hessian - four.hessian).norm() == 0);
+}
+
 TEST_CASE("energy gradient of the vase", "[optimization][data]") {
   Pair p;
   if(!load_vase(p))
@@ -339,19 +356,20 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     CIT::Initialization_options io;
     io.fix_anchors = anchored != 0;
     const std::string file = std::string("cit_checkpoint_test_") + char('0' + anchored) + ".txt";
-    // uninterrupted: 6 steps
+    // uninterrupted: 10 steps
     Cit whole(p.a, p.b);
     REQUIRE(whole.initialize(p.a_img, p.b_img, io) == CIT::OK);
     CIT::Optimization_settings s;
-    s.max_steps = 6;
+    s.max_steps = 10;
     const CIT::Optimization_report r_whole = whole.optimize(s);
     INFO("anchored " << anchored << ": " << r_whole.message);
-    REQUIRE(r_whole.rows.size() >= 2);
-    // 3 steps with a checkpoint, then a fresh object resumes from it
+    REQUIRE(r_whole.rows.size() == 11);
+    // 5 steps with a checkpoint, then a fresh object resumes from it (the temporal-smoothing
+    // history of the first 5 steps matters for the next ones: it must be in the checkpoint)
     Cit first(p.a, p.b);
     REQUIRE(first.initialize(p.a_img, p.b_img, io) == CIT::OK);
     CIT::Optimization_settings s1 = s;
-    s1.max_steps = 3;
+    s1.max_steps = 5;
     s1.checkpoint_file = file;
     const CIT::Optimization_report r_first = first.optimize(s1);
     REQUIRE(r_first.status != CIT::Optimization_report::CHECKPOINT_FAILED);
@@ -367,6 +385,7 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
       REQUIRE(r_second.rows[k].step_size == Approx(r_whole.rows[k].step_size).epsilon(1e-12));
     }
     REQUIRE(second.energy() == Approx(whole.energy()).epsilon(1e-12));
+    REQUIRE(r_second.history_resets == r_whole.history_resets);
     if(anchored)
       for(int v = 0; v < second.triangulation(0).number_of_original_vertices(); ++v)
         REQUIRE(second.vertex_kind(0, v) == whole.vertex_kind(0, v));

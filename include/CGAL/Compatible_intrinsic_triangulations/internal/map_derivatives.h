@@ -32,8 +32,16 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -88,11 +96,42 @@ inline Eigen::Matrix2d barycentric_to_tangent(const Triangulation& I, int F, dou
   return scale * S;
 }
 
-/// computes the energy, gradient and projected Hessian of a valid CIT
+/// runs work(begin, end) over [0, n) in `threads` contiguous chunks (TBB when linked, else
+/// std::thread); the callers write per-index results, so the outcome does not depend on the
+/// number of threads
+template <class Work>
+void parallel_chunks(std::size_t n, int threads, const Work& work) {
+  if(threads <= 1 || n < 256) {
+    work(std::size_t(0), n);
+    return;
+  }
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                      [&](const tbb::blocked_range<std::size_t>& r) { work(r.begin(), r.end()); });
+  });
+#else
+  std::vector<std::thread> pool;
+  const std::size_t chunk = (n + std::size_t(threads) - 1) / std::size_t(threads);
+  for(int t = 1; t < threads; ++t) {
+    const std::size_t b = std::min(n, chunk * std::size_t(t)), e = std::min(n, b + chunk);
+    if(b < e)
+      pool.emplace_back([&work, b, e] { work(b, e); });
+  }
+  work(std::size_t(0), std::min(n, chunk));
+  for(std::thread& t : pool)
+    t.join();
+#endif
+}
+
+/// computes the energy, gradient and projected Hessian of a valid CIT; the per-face terms are
+/// computed in `threads` threads and assembled in face order (the same result for any number)
 template <class LK>
 void compute_map_derivatives(const Cit_core<LK>& core,
                              double projection_value,
-                             Map_derivatives& out) {
+                             Map_derivatives& out,
+                             int threads = 1) {
   const Signpost_core<LK>* sp[2] = {&core.tri[0], &core.tri[1]};
   const Triangulation& A = sp[0]->intrinsic();
   const Triangulation& B = sp[1]->intrinsic();
@@ -106,57 +145,72 @@ void compute_map_derivatives(const Cit_core<LK>& core,
     for(int i = 0; i < core.n[s]; ++i)
       if(core.is_merged(s, i))
         out.fixed[s == 0 ? i : core.n[0] + i] = 1;
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(std::size_t(A.number_of_faces()) * 36);
   const double scale[2] = {core.area_scale[0], core.area_scale[1]};
 
-  for(int f = 0; f < A.faces_capacity(); ++f) {
-    if(!A.face_alive(f))
-      continue;
-    const std::array<int, 3> ha = A.face_halfedges(f);
-    std::array<int, 3> hb;
-    for(int c = 0; c < 3; ++c)
-      hb[c] = core.partner_halfedge(0, ha[c]);
-    std::array<Corner_parametrization, 3> corner[2];
+  struct Face_terms
+  {
+    Face_energy_derivatives fd;
     std::array<int, 3> var{{-1, -1, -1}};
     std::array<bool, 6> active{{false, false, false, false, false, false}};
-    for(int s = 0; s < 2; ++s) {
-      const Triangulation& T = s == 0 ? A : B;
-      const std::array<int, 3>& h = s == 0 ? ha : hb;
-      const double l0 = T.length(h[0]), l1 = T.length(h[1]), l2 = T.length(h[2]);
-      const Vec2 p2 = third_corner(l0, l1, l2);
-      const std::array<Vec2, 3> L{{Vec2(0, 0), Vec2(l0, 0), p2}};
-      for(int c = 0; c < 3; ++c) {
-        Corner_parametrization& cp = corner[s][c];
-        cp.position = Eigen::Vector2d(scale[s] * L[c].x, scale[s] * L[c].y);
-        cp.jacobian.setZero();
-        bool moves = false;
-        const int k = variable_vertex(core, s, T.source(h[c]), moves);
-        if(k < 0 || !moves)
-          continue;
-        var[c] = k;
-        active[2 * c] = active[2 * c + 1] = true;
-        int F;
-        double angle_in_face;
-        image_face_and_direction(*sp[s], h[c], F, angle_in_face);
-        const Vec2 d = L[(c + 1) % 3] - L[c];
-        const double rot = std::atan2(d.y, d.x) - angle_in_face;
-        Eigen::Matrix2d R;
-        R << std::cos(rot), -std::sin(rot), std::sin(rot), std::cos(rot);
-        cp.jacobian = R * barycentric_to_tangent(sp[s]->input(), F, scale[s]);
+  };
+  std::vector<int> faces;
+  faces.reserve(std::size_t(A.number_of_faces()));
+  for(int f = 0; f < A.faces_capacity(); ++f)
+    if(A.face_alive(f))
+      faces.push_back(f);
+  std::vector<Face_terms> terms(faces.size());
+
+  parallel_chunks(faces.size(), threads, [&](std::size_t first, std::size_t last) {
+    for(std::size_t q = first; q < last; ++q) {
+      Face_terms& ft = terms[q];
+      const std::array<int, 3> ha = A.face_halfedges(faces[q]);
+      std::array<int, 3> hb;
+      for(int c = 0; c < 3; ++c)
+        hb[c] = core.partner_halfedge(0, ha[c]);
+      std::array<Corner_parametrization, 3> corner[2];
+      for(int s = 0; s < 2; ++s) {
+        const Triangulation& T = s == 0 ? A : B;
+        const std::array<int, 3>& h = s == 0 ? ha : hb;
+        const double l0 = T.length(h[0]), l1 = T.length(h[1]), l2 = T.length(h[2]);
+        const Vec2 p2 = third_corner(l0, l1, l2);
+        const std::array<Vec2, 3> L{{Vec2(0, 0), Vec2(l0, 0), p2}};
+        for(int c = 0; c < 3; ++c) {
+          Corner_parametrization& cp = corner[s][c];
+          cp.position = Eigen::Vector2d(scale[s] * L[c].x, scale[s] * L[c].y);
+          cp.jacobian.setZero();
+          bool moves = false;
+          const int k = variable_vertex(core, s, T.source(h[c]), moves);
+          if(k < 0 || !moves)
+            continue;
+          ft.var[c] = k;
+          ft.active[2 * c] = ft.active[2 * c + 1] = true;
+          int F;
+          double angle_in_face;
+          image_face_and_direction(*sp[s], h[c], F, angle_in_face);
+          const Vec2 d = L[(c + 1) % 3] - L[c];
+          const double rot = std::atan2(d.y, d.x) - angle_in_face;
+          Eigen::Matrix2d R;
+          R << std::cos(rot), -std::sin(rot), std::sin(rot), std::cos(rot);
+          cp.jacobian = R * barycentric_to_tangent(sp[s]->input(), F, scale[s]);
+        }
       }
+      ft.fd = symmetric_dirichlet_derivatives(corner[0], corner[1]);
+      project_to_positive_semidefinite(ft.fd.hessian, ft.active, projection_value);
     }
-    Face_energy_derivatives fd = symmetric_dirichlet_derivatives(corner[0], corner[1]);
-    out.energy += fd.value;
-    project_to_positive_semidefinite(fd.hessian, active, projection_value);
+  });
+
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(faces.size() * 36);
+  for(const Face_terms& ft : terms) {
+    out.energy += ft.fd.value;
     for(int a = 0; a < 6; ++a) {
-      if(!active[a])
+      if(!ft.active[a])
         continue;
-      const int ra = 2 * var[a / 2] + (a & 1);
-      out.gradient[ra] += fd.gradient[a];
+      const int ra = 2 * ft.var[a / 2] + (a & 1);
+      out.gradient[ra] += ft.fd.gradient[a];
       for(int b = 0; b < 6; ++b)
-        if(active[b] && fd.hessian(a, b) != 0)
-          triplets.emplace_back(ra, 2 * var[b / 2] + (b & 1), fd.hessian(a, b));
+        if(ft.active[b] && ft.fd.hessian(a, b) != 0)
+          triplets.emplace_back(ra, 2 * ft.var[b / 2] + (b & 1), ft.fd.hessian(a, b));
     }
   }
   out.hessian.resize(N, N);

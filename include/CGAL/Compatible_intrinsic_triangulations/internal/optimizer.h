@@ -183,7 +183,7 @@ public:
     m_n = {{m_cit.triangulation(0).number_of_original_vertices(),
             m_cit.triangulation(1).number_of_original_vertices()}};
     Map_derivatives D;
-    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D);
+    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
@@ -888,7 +888,7 @@ private:
     };
     auto t = Clock::now();
     Map_derivatives D;
-    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D);
+    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
@@ -916,6 +916,8 @@ private:
         searches[0].d = -gs;
       } else {
         const Sparse K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
+        // (the pattern changes with the intrinsic connectivity at every step, so that the
+        // symbolic analysis is not worth keeping across steps)
         Eigen::SimplicialLDLT<Sparse> solver(K0);
         for(std::size_t q = 0; q < ls.size(); ++q) {
           Search& w = searches[q];
