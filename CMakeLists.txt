@@ -6,7 +6,9 @@ option(CIT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CIT_BUILD_EXAMPLES "Build the example programs" ON)
 option(CIT_BUILD_BENCHMARKS "Build the benchmarks (use a Release build)" OFF)
 option(CIT_BUILD_DOC "Add a 'doc' target running Doxygen" OFF)
-option(CIT_USE_TBB "Use TBB for parallel loops when found" OFF)
+option(CIT_USE_TBB "Use TBB for parallel loops when found" ON)
+option(CIT_USE_CHOLMOD
+       "Use SuiteSparse CHOLMOD (supernodal Cholesky) in the optimizer when found" ON)
 option(CIT_WARNINGS_AS_ERRORS "Compile with -Wall -Wextra -Wpedantic -Werror" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -35,6 +37,24 @@ if(CIT_USE_TBB)
     message(STATUS "CIT: TBB found, parallel loops enabled")
   else()
     message(STATUS "CIT: TBB not found, running serially")
+  endif()
+endif()
+
+# Optional: CHOLMOD factorizes the optimizer's systems several times faster than Eigen's
+# simplicial LDLT (12x on a 40k-variable system with a serial OpenBLAS); without it, Eigen's
+# own factorization is used.
+if(CIT_USE_CHOLMOD)
+  find_path(CIT_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CIT_CHOLMOD_LIBRARY cholmod)
+  find_library(CIT_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+  if(CIT_CHOLMOD_INCLUDE_DIR AND CIT_CHOLMOD_LIBRARY AND CIT_SUITESPARSECONFIG_LIBRARY)
+    target_include_directories(CGAL_CIT SYSTEM INTERFACE ${CIT_CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(CGAL_CIT INTERFACE ${CIT_CHOLMOD_LIBRARY}
+                                             ${CIT_SUITESPARSECONFIG_LIBRARY})
+    target_compile_definitions(CGAL_CIT INTERFACE CGAL_CIT_USE_CHOLMOD)
+    message(STATUS "CIT: CHOLMOD found (${CIT_CHOLMOD_LIBRARY}), used by the optimizer")
+  else()
+    message(STATUS "CIT: CHOLMOD not found, the optimizer uses Eigen's simplicial LDLT")
   endif()
 endif()
 

@@ -9,6 +9,7 @@ packages=(
   build-essential cmake ninja-build ccache # toolchain
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev # libraries
   catch2 # test framework (2.13)
+  libsuitesparse-dev libopenblas0-serial # optional: CHOLMOD factorizations with a serial BLAS
   libstb-dev # PNG output of the example renderer (stb_image_write.h, stb_image.h)
   doxygen clang-format # documentation and format check
 )

@@ -15,6 +15,9 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#ifdef CGAL_CIT_USE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -916,31 +919,49 @@ private:
         searches[0].d = -gs;
       } else {
         const Sparse K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
-        // (the pattern changes with the intrinsic connectivity at every step, so that the
-        // symbolic analysis is not worth keeping across steps)
-        Eigen::SimplicialLDLT<Sparse> solver(K0);
-        for(std::size_t q = 0; q < ls.size(); ++q) {
-          Search& w = searches[q];
-          w.d.resize(0);
-          if(solver.info() != Eigen::Success)
-            continue;
-          if(ls[q] == 0) {
-            w.d = solver.solve(-gs);
-            if(solver.info() != Eigen::Success)
-              w.d.resize(0);
-            continue;
+        // the directions of every l from one factorization of K0 (the pattern changes with the
+        // intrinsic connectivity at every step, so that there is no symbolic analysis to keep)
+        auto directions = [&](const auto& solver) {
+          for(std::size_t q = 0; q < ls.size(); ++q) {
+            Search& w = searches[q];
+            w.d.resize(0);
+            if(ls[q] == 0) {
+              w.d = solver.solve(-gs);
+              if(solver.info() != Eigen::Success)
+                w.d.resize(0);
+              continue;
+            }
+            const double c = wL * (std::pow(m_set.laplacian_weight_factor, ls[q]) - 1);
+            auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+              return K0 * v + c * (m_P * v);
+            };
+            if(!preconditioned_cg(K, solver, Eigen::VectorXd(-gs), w.d, 1e-12, 200)) {
+              // far from l = 0 (should not happen): factorize this matrix too
+              Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c * m_P));
+              w.d = own.solve(-gs);
+              if(own.info() != Eigen::Success)
+                w.d.resize(0);
+            }
           }
-          const double c = wL * (std::pow(m_set.laplacian_weight_factor, ls[q]) - 1);
-          auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-            return K0 * v + c * (m_P * v);
-          };
-          if(!preconditioned_cg(K, solver, Eigen::VectorXd(-gs), w.d, 1e-12, 200)) {
-            // far from l = 0 (should not happen): factorize this matrix too
-            Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c * m_P));
-            w.d = own.solve(-gs);
-            if(own.info() != Eigen::Success)
-              w.d.resize(0);
+        };
+        bool factorized = false;
+#ifdef CGAL_CIT_USE_CHOLMOD
+        {
+          Eigen::CholmodSupernodalLLT<Sparse> cholmod;
+          cholmod.compute(K0);
+          if(cholmod.info() == Eigen::Success) {
+            directions(cholmod);
+            factorized = true;
           }
+        }
+#endif
+        if(!factorized) {
+          Eigen::SimplicialLDLT<Sparse> simplicial(K0);
+          if(simplicial.info() == Eigen::Success)
+            directions(simplicial);
+          else
+            for(Search& w : searches)
+              w.d.resize(0);
         }
       }
       bool descent = true;
