@@ -437,10 +437,10 @@ private:
   // ---------------------------------------------------------------- preconditioner
   // rotation of tangent frames from face F to face G of I across their common edge
   static bool cross_edge(const Tri& S, int F, int G, Eigen::Matrix2d& T) {
-    const int E = S.shared_input_edge(F, G);
-    if(E == null_index)
+    double angle = 0;
+    if(F == G || !face_frame_rotation(S, F, G, angle))
       return false;
-    T = rotation_2(S.edge_to_face_angle(E, G, S.face_to_edge_angle(F, E, 0.0))) * T;
+    T = rotation_2(angle) * T;
     return true;
   }
   // from face F to face G around input vertex w, both ways, averaged
