@@ -1401,6 +1401,10 @@ Run_result run_pair(const Pair_inputs& in,
     ij["collapsed_triangles"]["b"] = r.collapsed_triangles[1];
     ij["min_area_ratio"]["a"] = r.min_area_ratio[0];
     ij["min_area_ratio"]["b"] = r.min_area_ratio[1];
+    ij["collapsed_before_reweighting"]["a"] = r.collapsed_before_reweighting[0];
+    ij["collapsed_before_reweighting"]["b"] = r.collapsed_before_reweighting[1];
+    ij["reweighting_iterations"]["a"] = r.reweighting_iterations[0];
+    ij["reweighting_iterations"]["b"] = r.reweighting_iterations[1];
     ij["unlocated_points"]["a"] = r.unlocated_points[0];
     ij["unlocated_points"]["b"] = r.unlocated_points[1];
     ij["seconds"] = r.seconds;
@@ -1423,7 +1427,10 @@ Run_result run_pair(const Pair_inputs& in,
                                                  : std::string())
                 << ", flipped " << r.flipped_triangles[0] << "/" << r.flipped_triangles[1]
                 << ", collapsed " << r.collapsed_triangles[0] << "/" << r.collapsed_triangles[1]
-                << ", landmark error mean " << fixed(r.landmark_error_mean, 4) << " max "
+                << " (before the conductivity updates " << r.collapsed_before_reweighting[0]
+                << "/" << r.collapsed_before_reweighting[1] << ", updates "
+                << r.reweighting_iterations[0] << "/" << r.reweighting_iterations[1]
+                << "), landmark error mean " << fixed(r.landmark_error_mean, 4) << " max "
                 << fixed(r.landmark_error_max, 4) << ", " << fixed(r.seconds, 2) << " s\n";
       if(r.collapsed_triangles[0] + r.collapsed_triangles[1] > 0)
         std::cout << prefix

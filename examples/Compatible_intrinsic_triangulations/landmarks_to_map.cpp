@@ -1,20 +1,34 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// landmarks_to_map: from two closed genus-0 meshes and matching landmark files to a map.
-// Usage: landmarks_to_map A.off B.off A.vts B.vts [AtoB.txt BtoA.txt]
-// Embeds both meshes into the same orbifold (cones chosen among the landmarks), writes the
-// vertex images and builds the compatible intrinsic triangulation from them.
+// landmarks_to_map: from two closed genus-0 meshes and matching landmark files to an optimized
+// map with texture transfer, with no other tool.
+// Usage: landmarks_to_map A.off B.off landmarks_A landmarks_B [OUT [STEPS]]
+//   landmarks: one 0-based vertex index per line, or SHREC .vts lines "index x y z"
+//   OUT        output directory (default landmarks_to_map_output)
+//   STEPS      largest number of optimization steps (default 30; 0: no optimization)
+// 1. embeds both meshes into the same orbifold (cones chosen among the landmarks) and locates
+//    every vertex of each mesh on the other: OUT/AtoB_initial.txt, OUT/BtoA_initial.txt;
+// 2. builds the compatible intrinsic triangulation (the cones are anchors) and optimizes the
+//    map: OUT/AtoB_optimized.txt, OUT/BtoA_optimized.txt;
+// 3. gives B a spherical texture atlas and carries it onto A through the overlay:
+//    OUT/B_on_A.obj + B_on_A.mtl + checker.png, and OUT/B_checker_on_A.png (left B, right A).
 
+#include "render_png.h" // first: it compiles the stb implementations
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
+#include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
+#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
+#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -24,12 +38,34 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
 typedef Cit::Face_location Face_location;
 typedef Mesh::Vertex_index V;
+typedef Mesh::Halfedge_index H;
+typedef Mesh::Property_map<H, K::Point_2> UV_map;
+namespace fs = std::filesystem;
+
+// appends `mesh` with its per-corner texture coordinates to `r`, shifted by `offset` along x
+void add_to_render(const Mesh& mesh, UV_map uv, double offset, cit_render::Render_mesh& r) {
+  const int first = int(r.positions.size());
+  for(V v : vertices(mesh))
+    r.positions.push_back({{mesh.point(v).x() + offset, mesh.point(v).y(), mesh.point(v).z()}});
+  for(Mesh::Face_index f : faces(mesh)) {
+    r.polygons.emplace_back();
+    r.uvs.emplace_back();
+    for(H h : halfedges_around_face(halfedge(f, mesh), mesh)) {
+      r.polygons.back().push_back(first + int(target(h, mesh)));
+      r.uvs.back().push_back({{uv[h].x(), uv[h].y()}});
+    }
+  }
+}
 
 int main(int argc, char** argv) {
-  if(argc < 5) {
-    std::cerr << "usage: " << argv[0] << " A.off B.off landmarks_A landmarks_B [AtoB BtoA]\n";
+  if(argc < 5 || argc > 7) {
+    std::cerr << "usage: " << argv[0] << " A.off B.off landmarks_A landmarks_B [OUT [STEPS]]\n";
     return EXIT_FAILURE;
   }
+  const fs::path out = argc > 5 ? argv[5] : "landmarks_to_map_output";
+  const int steps = argc > 6 ? std::atoi(argv[6]) : 30;
+  std::error_code fs_error;
+  fs::create_directories(out, fs_error);
   Mesh a, b;
   if(!CGAL::IO::read_polygon_mesh(argv[1], a) || !CGAL::IO::read_polygon_mesh(argv[2], b)) {
     std::cerr << "cannot read the meshes\n";
@@ -60,19 +96,89 @@ int main(int argc, char** argv) {
             << r.landmark_error_max << " of the bounding-box diagonal\n"
             << "collapsed embedding triangles: " << r.collapsed_triangles[0] << " on A, "
             << r.collapsed_triangles[1] << " on B\n";
-  if(argc >= 7) {
-    CIT::IO::write_vertex_images(argv[5], a, b, a_to_b);
-    CIT::IO::write_vertex_images(argv[6], b, a, b_to_a);
-  }
+  CIT::IO::write_vertex_images((out / "AtoB_initial.txt").string(), a, b, a_to_b);
+  CIT::IO::write_vertex_images((out / "BtoA_initial.txt").string(), b, a, b_to_a);
 
+  // ---- the CIT, with the cones as anchors (they map exactly onto each other)
   Cit cit(a, b);
   CIT::Initialization_options init;
-  init.fix_anchors = true; // the cones map exactly onto each other: keep them as anchors
+  init.fix_anchors = true;
   const CIT::Error_code ec = cit.initialize(a_to_b, b_to_a, init);
   if(ec != CIT::OK) {
     std::cerr << CIT::get_error_message(ec) << ": " << cit.message() << '\n';
     return EXIT_FAILURE;
   }
-  std::cout << "CIT with " << cit.triangulation(0).number_of_faces() << " faces\n";
+  std::cout << "CIT with " << cit.triangulation(0).number_of_faces() << " faces, energy "
+            << cit.energy() << '\n';
+
+  // ---- optimization of the symmetric Dirichlet energy (paper Sec. 6)
+  if(steps > 0) {
+    CIT::Optimization_settings settings;
+    settings.max_steps = steps;
+    settings.callback = [](const CIT::Optimization_step& s) {
+      std::cout << "  step " << s.step << ": energy " << s.energy << '\n';
+      return true; // false would stop the optimization
+    };
+    const CIT::Optimization_report report = cit.optimize(settings);
+    std::cout << report.message << '\n';
+    auto optimized_ab = a.add_property_map<V, Face_location>("v:optimized").first;
+    auto optimized_ba = b.add_property_map<V, Face_location>("v:optimized").first;
+    Cit::Index i = 0; // the images the optimized CIT was built from
+    for(V v : vertices(a))
+      put(optimized_ab, v, cit.built_image(0, i++));
+    i = 0;
+    for(V v : vertices(b))
+      put(optimized_ba, v, cit.built_image(1, i++));
+    CIT::IO::write_vertex_images((out / "AtoB_optimized.txt").string(), a, b, optimized_ab);
+    CIT::IO::write_vertex_images((out / "BtoA_optimized.txt").string(), b, a, optimized_ba);
+  }
+
+  // ---- B's spherical texture atlas carried onto A through the overlay, per polygon corner
+  Mesh overlay; // the common refinement, at its positions on A
+  auto on_a = overlay.add_property_map<V, Face_location>("v:on_a").first;
+  auto on_b = overlay.add_property_map<V, Face_location>("v:on_b").first;
+  auto corner_a = overlay.add_property_map<H, Face_location>("h:on_a").first;
+  auto corner_b = overlay.add_property_map<H, Face_location>("h:on_b").first;
+  if(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b) != CIT::OK) {
+    std::cerr << "overlay: " << cit.overlay_message() << '\n';
+    return EXIT_FAILURE;
+  }
+  UV_map uv_b = b.add_property_map<H, K::Point_2>("h:uv").first;
+  if(!CIT::compute_spherical_uv_atlas(b, uv_b)) {
+    std::cerr << "no texture atlas for B\n";
+    return EXIT_FAILURE;
+  }
+  UV_map uv = overlay.add_property_map<H, K::Point_2>("h:uv").first;
+  for(H h : halfedges(overlay))
+    if(!is_border(h, overlay))
+      uv[h] = CIT::interpolate_corner(corner_b[h], b, uv_b);
+  cit_render::Render_options options;
+  options.texture.squares_per_unit = 16;
+  std::string error;
+  if(!cit_render::write_checkerboard_png((out / "checker.png").string(), 512, options.texture,
+                                         error) ||
+     !CIT::IO::write_MTL((out / "B_on_A.mtl").string(), "B_texture", "checker.png", error) ||
+     !CIT::IO::write_OBJ_with_texture_coordinates((out / "B_on_A.obj").string(), overlay,
+                                                  overlay.points(), uv, "B_on_A.mtl", "B_texture",
+                                                  error))
+  {
+    std::cerr << error << '\n';
+    return EXIT_FAILURE;
+  }
+  // one picture, looking along -z: B on the left, A with B's checkerboard on the right
+  const CGAL::Bbox_3 box_a = CGAL::bbox_3(a.points().begin(), a.points().end());
+  const CGAL::Bbox_3 box_b = CGAL::bbox_3(b.points().begin(), b.points().end());
+  const double gap = 0.1 * (box_a.xmax() - box_a.xmin());
+  cit_render::Render_mesh picture;
+  add_to_render(b, uv_b, box_a.xmin() - box_b.xmax() - gap, picture);
+  add_to_render(overlay, uv, 0., picture);
+  options.width = 1200;
+  options.height = 600;
+  if(!cit_render::render_png((out / "B_checker_on_A.png").string(), picture, options, error)) {
+    std::cerr << error << '\n';
+    return EXIT_FAILURE;
+  }
+  std::cout << "wrote " << (out / "B_on_A.obj").string() << " and "
+            << (out / "B_checker_on_A.png").string() << '\n';
   return EXIT_SUCCESS;
 }

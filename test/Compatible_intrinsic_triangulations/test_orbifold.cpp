@@ -185,7 +185,10 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
     std::cout << " (" << r.cone_trials << " trials), flipped " << r.flipped_triangles[0] << "/"
               << r.flipped_triangles[1] << ", collapsed " << r.collapsed_triangles[0] << "/"
               << r.collapsed_triangles[1] << ", min area ratio " << r.min_area_ratio[0] << "/"
-              << r.min_area_ratio[1] << ", unlocated " << r.unlocated_points[0] << "/"
+              << r.min_area_ratio[1] << " (collapsed before reweighting "
+              << r.collapsed_before_reweighting[0] << "/" << r.collapsed_before_reweighting[1]
+              << ", " << r.reweighting_iterations[0] << "/" << r.reweighting_iterations[1]
+              << " conductivity updates), unlocated " << r.unlocated_points[0] << "/"
               << r.unlocated_points[1] << ", landmark error mean " << r.landmark_error_mean
               << " max " << r.landmark_error_max << ", " << r.seconds << " s\n";
     check_images(a.mesh, b.mesh, ab);
@@ -274,14 +277,15 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     std::cout << "  CIT: " << CIT::get_error_message(ec) << " " << cit.message() << " (" << seconds
               << " s)\n";
-    if(pr.first == 381 && pr.second == 382) {
+    // the conductivity updates remove the collapsed triangles of protrusions without a cone
+    CHECK(r.collapsed_triangles[0] + r.collapsed_triangles[1] == 0);
+    if(pr.second != 385) {
       CHECK(ec == CIT::OK);
     } else if(ec != CIT::OK) {
-      // known limitation: collapsed embedding regions (protrusions without a cone)
-      CHECK(r.collapsed_triangles[0] + r.collapsed_triangles[1] > 0);
-      WARN("CIT not built for " << pr.first << "-" << pr.second << " (" << r.collapsed_triangles[0]
-                                << "/" << r.collapsed_triangles[1]
-                                << " collapsed embedding triangles): " << cit.message());
+      // known limitation: B's embedding is collapse-free after the updates but a long leg
+      // stays shrunk (smallest area share ~2e-10 of the surface share) and FlipToCompatible
+      // does not resolve the patches there
+      WARN("CIT not built for " << pr.first << "-" << pr.second << ": " << cit.message());
     }
   }
 }

@@ -6,6 +6,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_sparse_matrix.h>
 #include <CGAL/Surface_mesh_parameterization/Orbifold_Tutte_parameterizer_3.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -63,6 +65,15 @@ struct Orbifold_initialization_options
   /// triangles appear where a protrusion without a cone shrinks exponentially; they are reported,
   /// not rejected, and points are never located in them.
   double collapsed_relative_area = 1e-14;
+  /// largest number of conductivity updates of an embedding with collapsed or much shrunk
+  /// triangles (see `reweighting_target_area_ratio`): the
+  /// Laplacian weights of each edge are scaled by the conductivity of its ends, lowered where
+  /// the embedding shrinks the surface (see the manual); the weights stay positive, so that the
+  /// embedding stays a bijective orbifold Tutte embedding. 0 disables the updates.
+  std::size_t max_reweighting_iterations = 40;
+  /// the updates stop once no triangle is collapsed and every face's share of the embedding's
+  /// area is at least this fraction of its share of the surface's area
+  double reweighting_target_area_ratio = 1e-6;
 };
 
 /// \ingroup PkgCITRef
@@ -103,6 +114,12 @@ struct Orbifold_initialization_result
   std::array<std::size_t, 2> collapsed_triangles = {{0, 0}};
   /// smallest embedding triangle area relative to the mean, for A and B
   std::array<double, 2> min_area_ratio = {{0, 0}};
+  /// collapsed embedding triangles of A and B before the conductivity updates (equal to
+  /// `collapsed_triangles` when there were none)
+  std::array<std::size_t, 2> collapsed_before_reweighting = {{0, 0}};
+  /// conductivity updates made for A and B (0 when the plain embedding had no collapsed
+  /// triangle)
+  std::array<std::size_t, 2> reweighting_iterations = {{0, 0}};
   /// points of A (resp. B) not inside any triangle of the other tiling, located at the
   /// nearest triangle instead
   std::array<std::size_t, 2> unlocated_points = {{0, 0}};
@@ -312,7 +329,8 @@ struct Embedding
   std::vector<int> cones;                               // mesh vertices of the cones
   std::vector<Motion> tiles;                            // identity first
   std::size_t flipped = 0, collapsed = 0;
-  double min_area_ratio = 0;
+  std::size_t collapsed_before_reweighting = 0, reweighting_iterations = 0;
+  double min_area_ratio = 0, min_distortion_ratio = 0;
   // grid
   double x0 = 0, y0 = 0, cell = 1;
   int nx = 1, ny = 1;
@@ -445,6 +463,64 @@ struct Embedding
   }
 };
 
+// Per seam-mesh vertex conductivities for the next orbifold solve of this thread (null: none).
+// CGAL's parameterizer builds its system internally and default-constructs its solver traits,
+// so that the conductivities reach the solver through this pointer (set by Conductivity_scope).
+inline thread_local const std::vector<double>* orbifold_conductivity = nullptr;
+
+struct Conductivity_scope
+{
+  explicit Conductivity_scope(const std::vector<double>* c) { orbifold_conductivity = c; }
+  ~Conductivity_scope() { orbifold_conductivity = nullptr; }
+  Conductivity_scope(const Conductivity_scope&) = delete;
+  Conductivity_scope& operator=(const Conductivity_scope&) = delete;
+};
+
+// The solver of CGAL's orbifold system (L A'; A 0) that first scales the Laplacian block L:
+// the weight of edge ij (rows 2i, 2i+1; columns 2j, 2j+1) is multiplied by sqrt(c_i c_j) and
+// the diagonal is set to minus the sum of its row's new weights. The constraint blocks are
+// unchanged, so that the cones and the seam rotations are those of CGAL.
+class Reweighted_orbifold_solver
+  : public CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+{
+  typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+      Base;
+
+public:
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
+    const std::vector<double>* c = orbifold_conductivity;
+    if(c == nullptr)
+      return Base::linear_solver(A, B, X, D);
+    typedef CGAL::Eigen_sparse_matrix<double>::EigenType Eigen_matrix;
+    Eigen_matrix M = A.eigen_object();
+    const Eigen::Index laplacian = Eigen::Index(2 * c->size());
+    std::vector<double> row_sum(std::size_t(laplacian), 0.);
+    for(Eigen::Index col = 0; col < (std::min)(laplacian, M.outerSize()); ++col)
+      for(Eigen_matrix::InnerIterator it(M, col); it; ++it) {
+        const Eigen::Index row = it.row();
+        if(row >= laplacian || row == col)
+          continue;
+        it.valueRef() *= std::sqrt((*c)[std::size_t(row / 2)] * (*c)[std::size_t(col / 2)]);
+        row_sum[std::size_t(row)] += it.value();
+      }
+    for(Eigen::Index i = 0; i < laplacian; ++i)
+      M.coeffRef(i, i) = -row_sum[std::size_t(i)];
+    // every Laplacian row (with its constraint columns and right-hand side) divided by its
+    // diagonal: the same solution, and rows of small conductivity keep their accuracy
+    Vector scaled_B = B;
+    std::vector<double> row_scale(std::size_t(M.rows()), 1.);
+    for(Eigen::Index i = 0; i < laplacian; ++i)
+      if(row_sum[std::size_t(i)] != 0)
+        row_scale[std::size_t(i)] = 1. / std::abs(row_sum[std::size_t(i)]);
+    for(Eigen::Index col = 0; col < M.outerSize(); ++col)
+      for(Eigen_matrix::InnerIterator it(M, col); it; ++it)
+        it.valueRef() *= row_scale[std::size_t(it.row())];
+    for(Eigen::Index i = 0; i < laplacian; ++i)
+      scaled_B[i] *= row_scale[std::size_t(i)];
+    return Base::linear_solver(Matrix(M), scaled_B, X, D);
+  }
+};
+
 // Computes the orbifold Tutte embedding of `m` with cones `cones` (mesh vertices, seam order).
 // Returns an empty string or an error message; `status` gets the error kind.
 inline std::string embed(const Plain_mesh& m,
@@ -524,27 +600,58 @@ inline std::string embed(const Plain_mesh& m,
 
   std::map<vertex_descriptor, P2> uv_store;
   boost::associative_property_map<std::map<vertex_descriptor, P2>> uvmap(uv_store);
-  SMP::Orbifold_Tutte_parameterizer_3<Seam> parameterizer(options.orbifold_type,
-                                                          options.weight_type);
+  SMP::Orbifold_Tutte_parameterizer_3<Seam, Reweighted_orbifold_solver> parameterizer(
+      options.orbifold_type, options.weight_type);
   halfedge_descriptor bhd;
   for(halfedge_descriptor h : halfedges(mesh))
     if(is_border(h, mesh)) {
       bhd = h;
       break;
     }
-  const SMP::Error_code ec = parameterizer.parameterize(mesh, bhd, cmap, uvmap, vimap);
-  if(ec != SMP::OK) {
+  const std::size_t nf = m.corners.size();
+  std::vector<double> area_3(nf, 0.);
+  double total_area_3 = 0;
+  for(std::size_t f = 0; f < nf; ++f) {
+    const auto& c = m.corners[f];
+    area_3[f] = std::sqrt(CGAL::squared_area(sm.point(Sv(c[0])), sm.point(Sv(c[1])),
+                                             sm.point(Sv(c[2]))));
+    total_area_3 += area_3[f];
+  }
+  // conductivity per mesh vertex, and per seam-mesh vertex index for the solver
+  std::vector<double> conductivity(num_vertices(sm), 1.), conductivity_index(indices.size(), 1.);
+  std::vector<double> cone_angle;
+  std::vector<std::vector<std::array<double, 2>>> cone_positions;
+  std::vector<double> best_conductivity;
+  double best_score = 0;
+  std::size_t best_iteration = 0;
+  bool final_pass = false;
+  for(std::size_t iteration = 0;; ++iteration) {
+  for(const auto& vi : indices)
+    conductivity_index[std::size_t(vi.second)] =
+        conductivity[std::size_t(target(vi.first.hd.tmhd, sm))];
+  SMP::Error_code ec;
+  {
+    Conductivity_scope scope(iteration == 0 ? nullptr : &conductivity_index);
+    ec = parameterizer.parameterize(mesh, bhd, cmap, uvmap, vimap);
+  }
+  if(ec != SMP::OK && (iteration == 0 || final_pass)) {
     status = ORBIFOLD_EMBEDDING_FAILED;
     return std::string("the orbifold Tutte embedding failed: ") + SMP::get_error_message(ec);
   }
+  if(ec != SMP::OK) { // an update went too far: back to the best embedding
+    conductivity = best_conductivity;
+    e.reweighting_iterations = best_iteration;
+    final_pass = true;
+    continue;
+  }
 
   // corner uvs in Face_location order
-  const std::size_t nf = m.corners.size();
-  e.uv.resize(nf);
-  e.area.resize(nf);
+  e.uv.assign(nf, {});
+  e.area.assign(nf, 0.);
   e.usable.assign(nf, 0);
-  std::vector<double> cone_angle(cones.size(), 0.);
-  std::vector<std::vector<std::array<double, 2>>> cone_positions(cones.size());
+  e.flipped = e.collapsed = 0;
+  cone_angle.assign(cones.size(), 0.);
+  cone_positions.assign(cones.size(), {});
   double total_area = 0;
   for(std::size_t f = 0; f < nf; ++f) {
     const Sf sf(static_cast<Smesh::size_type>(f));
@@ -591,6 +698,64 @@ inline std::string embed(const Plain_mesh& m,
     else if(e.area[f] < 0)
       ++e.flipped;
     e.usable[f] = e.area[f] > 0;
+  }
+  // distortion: a face's share of the embedding's area over its share of the surface's
+  double min_distortion = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < nf; ++f)
+    if(area_3[f] > 0)
+      min_distortion = (std::min)(min_distortion, e.area[f] > 0 ? (e.area[f] / total_area) /
+                                                                      (area_3[f] / total_area_3)
+                                                                : 0.);
+  e.min_distortion_ratio = min_distortion;
+  if(iteration == 0)
+    e.collapsed_before_reweighting = e.collapsed;
+  if(final_pass)
+    break;
+  // The embedding is updated while it has collapsed triangles or a face whose share of the
+  // embedding is below `reweighting_target_area_ratio` times its share of the surface; the best
+  // one (collapse-free, then the largest smallest ratio) is kept. (A flipped triangle during
+  // the updates is a collapsed one that rounding turned over: it is treated as collapsed.)
+  const bool clean = e.collapsed == 0 && e.flipped <= options.max_flipped_triangles;
+  const double score = clean ? min_distortion : -double(e.collapsed + e.flipped);
+  if(iteration == 0 || score > best_score) {
+    best_score = score;
+    best_conductivity = conductivity;
+    best_iteration = iteration;
+  }
+  const bool done = clean && min_distortion >= options.reweighting_target_area_ratio;
+  if(done || iteration >= options.max_reweighting_iterations || iteration >= best_iteration + 2) {
+    if(best_iteration == iteration)
+      break;
+    conductivity = best_conductivity; // the last updates made it worse
+    e.reweighting_iterations = best_iteration;
+    final_pass = true;
+    continue;
+  }
+  // Lower the conductivity where the embedding shrinks the surface: a harmonic map shrinks a
+  // protrusion without a cone exponentially along it, and a conductivity decreasing along the
+  // protrusion slows that decay. Each vertex's conductivity is multiplied by its area ratio
+  // (embedding over surface, both relative to their totals; geometric mean over its faces)
+  // below 1e-2, at most by 1e-16 per update (and kept above 1e-150). The solver divides each
+  // row by its diagonal, so that the rows of small conductivity are solved as accurately.
+  {
+    std::vector<double> log_ratio(num_vertices(sm), 0.);
+    std::vector<int> count(num_vertices(sm), 0);
+    for(std::size_t f = 0; f < nf; ++f) {
+      const double r = area_3[f] > 0 && e.area[f] > 0
+                           ? (e.area[f] / total_area) / (area_3[f] / total_area_3)
+                           : 1e-30;
+      for(int v : m.corners[f]) {
+        log_ratio[std::size_t(v)] += std::log(r);
+        ++count[std::size_t(v)];
+      }
+    }
+    for(std::size_t v = 0; v < conductivity.size(); ++v)
+      if(count[v] > 0) {
+        const double r = std::exp(log_ratio[v] / count[v]) / 1e-2;
+        conductivity[v] = (std::max)(1e-150, conductivity[v] * (std::max)(1e-16, (std::min)(1., r)));
+      }
+  }
+  ++e.reweighting_iterations;
   }
   if(e.flipped > options.max_flipped_triangles) {
     status = ORBIFOLD_EMBEDDING_FOLDED;
@@ -977,6 +1142,8 @@ compute_orbifold_initial_images(const TriangleMesh& a,
     r.flipped_triangles[std::size_t(s)] = best.emb[s].flipped;
     r.collapsed_triangles[std::size_t(s)] = best.emb[s].collapsed;
     r.min_area_ratio[std::size_t(s)] = best.emb[s].min_area_ratio;
+    r.collapsed_before_reweighting[std::size_t(s)] = best.emb[s].collapsed_before_reweighting;
+    r.reweighting_iterations[std::size_t(s)] = best.emb[s].reweighting_iterations;
     r.unlocated_points[std::size_t(s)] = best.unlocated[s];
   }
   r.number_of_error_landmarks = best.error_count;

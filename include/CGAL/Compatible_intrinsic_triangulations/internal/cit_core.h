@@ -1369,21 +1369,31 @@ public:
   }
 
   // ------------------------------------------------------------------ min-angle flips
-  static double min_angle_of(const Triangulation& t, int f) {
-    double m = pi;
-    for(int h : t.face_halfedges(f))
-      m = std::min(m, t.corner_angle(h));
-    return m;
+  // The smallest corner of a triangle is opposite its shortest side and is at most 60
+  // degrees, where the cosine decreases: comparing smallest angles is comparing the cosines of
+  // the corners opposite the shortest sides (reversed), one division instead of three arc
+  // cosines per triangle.
+  static double min_angle_cosine(double a, double b, double c) {
+    if(b < a)
+      std::swap(a, b);
+    if(c < a)
+      std::swap(a, c);
+    const double denominator = 2 * b * c;
+    return denominator > 0 ? (b * b + c * c - a * a) / denominator : 1.;
   }
-  /// minimum corner angle of the two triangles of the diamond of e after a flip
-  double min_angle_after_flip(int side, int e) const {
+  static double min_angle_cosine_of(const Triangulation& t, int f) {
+    const std::array<int, 3> h = t.face_halfedges(f);
+    return min_angle_cosine(t.length(h[0]), t.length(h[1]), t.length(h[2]));
+  }
+  /// cosine of the smallest corner angle of the two triangles of the diamond of e after a flip
+  double min_angle_cosine_after_flip(int side, int e) const {
+    const Triangulation& t = T(side);
     Vec2 i, j, k, l;
     tri[side].diamond_layout(e, i, j, k, l);
-    auto ang = [](Vec2 a, Vec2 b, Vec2 c) { // angle at a
-      return std::abs(std::atan2(cross(b - a, c - a), dot(b - a, c - a)));
-    };
-    return std::min(
-        {ang(k, l, j), ang(l, j, k), ang(j, k, l), ang(l, k, i), ang(k, i, l), ang(i, l, k)});
+    const double diagonal = std::sqrt(dot(k - l, k - l));
+    const int h = 2 * e, g = 2 * e + 1;
+    return std::max(min_angle_cosine(diagonal, t.length(t.prev(g)), t.length(t.next(h))),
+                    min_angle_cosine(diagonal, t.length(t.prev(h)), t.length(t.next(g))));
   }
   void flip_to_maximize_min_angle() {
     const int ne = T(0).edges_capacity();
@@ -1401,11 +1411,14 @@ public:
       const int eB = partner_edge(0, e);
       if(eB == null_index || !flippable(0, e) || !flippable(1, eB))
         continue;
-      const double before = std::min(
-          {min_angle_of(T(0), T(0).face(2 * e)), min_angle_of(T(0), T(0).face(2 * e + 1)),
-           min_angle_of(T(1), T(1).face(2 * eB)), min_angle_of(T(1), T(1).face(2 * eB + 1))});
-      const double after = std::min(min_angle_after_flip(0, e), min_angle_after_flip(1, eB));
-      if(!(after > before))
+      // flip when the smallest angle of the four triangles grows (its cosine shrinks)
+      const double before = std::max({min_angle_cosine_of(T(0), T(0).face(2 * e)),
+                                      min_angle_cosine_of(T(0), T(0).face(2 * e + 1)),
+                                      min_angle_cosine_of(T(1), T(1).face(2 * eB)),
+                                      min_angle_cosine_of(T(1), T(1).face(2 * eB + 1))});
+      const double after =
+          std::max(min_angle_cosine_after_flip(0, e), min_angle_cosine_after_flip(1, eB));
+      if(!(after < before))
         continue;
       do_flip(0, e);
       do_flip(1, eB);

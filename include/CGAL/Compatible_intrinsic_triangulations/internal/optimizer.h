@@ -24,12 +24,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +39,33 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
+
+/// at most `count` holders at a time (a counting semaphore): the line searches of one step
+/// run in their own threads and take a slot for each CIT they build, so that the slots stay
+/// busy while fewer searches than slots remain
+class Build_slots
+{
+public:
+  explicit Build_slots(int count)
+    : m_free(count) {}
+  void acquire() {
+    std::unique_lock<std::mutex> lock(m_mutex);
+    m_available.wait(lock, [this] { return m_free > 0; });
+    --m_free;
+  }
+  void release() {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      ++m_free;
+    }
+    m_available.notify_one();
+  }
+
+private:
+  std::mutex m_mutex;
+  std::condition_variable m_available;
+  int m_free;
+};
 
 inline Eigen::Matrix2d rotation_2(double a) {
   Eigen::Matrix2d R;
@@ -685,10 +714,24 @@ private:
     Eigen::VectorXd d;
     double slope = 0;
     bool ok = false;
+    Build_slots* slots = nullptr; // shared by the searches of a step run in parallel
   };
 
   // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible)
   double trial(Search& w, const Images& x, double s) const {
+    struct Slot
+    {
+      Build_slots* slots;
+      explicit Slot(Build_slots* b)
+        : slots(b) {
+        if(slots)
+          slots->acquire();
+      }
+      ~Slot() {
+        if(slots)
+          slots->release();
+      }
+    } slot(w.slots);
     Images y;
     if(!displace(x, w.d, s, y))
       return std::numeric_limits<double>::infinity();
@@ -891,7 +934,21 @@ private:
     };
     auto t = Clock::now();
     Map_derivatives D;
-    compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
+    {
+      // the overlay (for the edge images of the preconditioner) is built beside the
+      // derivatives; both only read the CIT
+      struct Joined_thread
+      {
+        std::thread thread;
+        ~Joined_thread() {
+          if(thread.joinable())
+            thread.join();
+        }
+      } overlay;
+      if(m_set.threads > 1)
+        overlay.thread = std::thread([this] { (void)m_cit.overlay(); });
+      compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
+    }
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
@@ -1000,17 +1057,18 @@ private:
       w.kept.reset(new Cit(m_cit));
       line_search(w, x, E0);
     };
-    const std::size_t workers = std::min<std::size_t>(std::max(1, m_set.threads), ls.size());
-    if(workers > 1) {
-      std::atomic<std::size_t> next{0};
-      auto work = [&]() {
-        for(std::size_t q; (q = next.fetch_add(1)) < ls.size();)
-          run_search(q);
-      };
+    // with several threads every search runs in its own thread and the CIT builds share
+    // `threads` slots: when one search ends, the others use its slot (each search is
+    // sequential and the best is chosen after all of them, so the result does not depend on
+    // the number of threads)
+    if(m_set.threads > 1 && ls.size() > 1) {
+      Build_slots slots(m_set.threads);
+      for(Search& w : searches)
+        w.slots = &slots;
       std::vector<std::thread> pool;
-      for(std::size_t k = 1; k < workers; ++k)
-        pool.emplace_back(work);
-      work();
+      for(std::size_t q = 1; q < ls.size(); ++q)
+        pool.emplace_back(run_search, q);
+      run_search(0);
       for(std::thread& th : pool)
         th.join();
     } else {
