@@ -434,7 +434,8 @@ inputs (exactly one of the three forms):
   --landmarks-b FILE  landmarks of B, same format; line i corresponds to line i of --landmarks-a
   --cones i,j,k,l     positions (0-based lines) in the landmark files of the 4 landmarks used as
                       cones, in seam order; default: all landmarks if there are 4, else chosen
-                      automatically (well-spread tips, lowest error on the other landmarks)
+                      automatically (well-spread tips, lowest error on the other landmarks;
+                      if no CIT builds from their images, the next subsets are tried)
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
                       plus DIR/AtoB.txt and DIR/BtoA.txt
@@ -1375,8 +1376,35 @@ Run_result run_pair(const Pair_inputs& in,
     oo.cones = opt.cones;
     Image_map init_ab = a.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
     Image_map init_ba = b.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
-    const CIT::Orbifold_initialization_result r =
+    CIT::Orbifold_initialization_result r =
         CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, init_ab, init_ba, oo);
+    // automatic cones: if no CIT can be built from the best subset's images, the next subsets
+    // are tried in order of preference
+    std::size_t cone_retries = 0;
+    double retry_seconds = 0;
+    if(r.ok && r.cones_chosen_automatically) {
+      const std::vector<std::vector<std::size_t>> ranked = r.cone_subsets_by_preference;
+      const std::size_t trials = r.cone_trials;
+      const auto t_retry = Clock::now();
+      for(std::size_t k = 1;; ++k) {
+        Cit probe(a, b);
+        CIT::Initialization_options probe_options;
+        probe_options.fix_anchors = true;
+        if(probe.initialize(init_ab, init_ba, probe_options) == CIT::OK || k >= ranked.size())
+          break;
+        oo.cones = ranked[k];
+        CIT::Orbifold_initialization_result next = CIT::compute_orbifold_initial_images(
+            a, b, la.indices, lb.indices, init_ab, init_ba, oo);
+        ++cone_retries;
+        if(!next.ok)
+          break;
+        r = next;
+        r.cones_chosen_automatically = true;
+        r.cone_trials = trials;
+        r.cone_subsets_by_preference = ranked;
+      }
+      retry_seconds = seconds_since(t_retry);
+    }
     Json& ij = report["initialization"];
     ij = Json::object();
     ij["status"] = r.ok ? "ok" : "failed";
@@ -1395,6 +1423,8 @@ Run_result run_pair(const Pair_inputs& in,
     ij["cone_vertices_b"] = cvb;
     ij["cones_chosen_automatically"] = r.cones_chosen_automatically;
     ij["cone_trials"] = r.cone_trials;
+    ij["cone_retries"] = cone_retries; // subsets tried after a failed CIT build
+    ij["retry_seconds"] = retry_seconds;
     ij["flipped_triangles"]["a"] = r.flipped_triangles[0];
     ij["flipped_triangles"]["b"] = r.flipped_triangles[1];
     ij["collapsed_triangles"]["a"] = r.collapsed_triangles[0];
@@ -1432,6 +1462,10 @@ Run_result run_pair(const Pair_inputs& in,
                 << r.reweighting_iterations[0] << "/" << r.reweighting_iterations[1]
                 << "), landmark error mean " << fixed(r.landmark_error_mean, 4) << " max "
                 << fixed(r.landmark_error_max, 4) << ", " << fixed(r.seconds, 2) << " s\n";
+      if(cone_retries > 0)
+        std::cout << prefix << "the CIT did not build from the images of the preferred cones: "
+                  << cone_retries << " more subset(s) tried, " << fixed(retry_seconds, 2)
+                  << " s\n";
       if(r.collapsed_triangles[0] + r.collapsed_triangles[1] > 0)
         std::cout << prefix
                   << "warning: collapsed embedding triangles (a protrusion without a cone "

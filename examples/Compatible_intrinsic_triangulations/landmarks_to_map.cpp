@@ -82,28 +82,39 @@ int main(int argc, char** argv) {
   auto a_to_b = a.add_property_map<V, Face_location>("v:image").first;
   auto b_to_a = b.add_property_map<V, Face_location>("v:image").first;
   CIT::Orbifold_initialization_options options; // parallelogram orbifold, mean-value weights
-  const CIT::Orbifold_initialization_result r =
+  CIT::Orbifold_initialization_result r =
       CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, a_to_b, b_to_a, options);
   if(!r) {
     std::cerr << "orbifold initialization failed: " << r.message << '\n';
     return EXIT_FAILURE;
   }
-  std::cout << "cones (landmark positions):";
-  for(std::size_t c : r.cones)
-    std::cout << ' ' << c;
-  std::cout << (r.cones_chosen_automatically ? " (chosen automatically)" : "")
-            << "\nlandmark error: mean " << r.landmark_error_mean << ", max "
-            << r.landmark_error_max << " of the bounding-box diagonal\n"
-            << "collapsed embedding triangles: " << r.collapsed_triangles[0] << " on A, "
-            << r.collapsed_triangles[1] << " on B\n";
-  CIT::IO::write_vertex_images((out / "AtoB_initial.txt").string(), a, b, a_to_b);
-  CIT::IO::write_vertex_images((out / "BtoA_initial.txt").string(), b, a, b_to_a);
 
-  // ---- the CIT, with the cones as anchors (they map exactly onto each other)
+  // ---- the CIT, with the cones as anchors (they map exactly onto each other); if it cannot be
+  // built from the images of the preferred cones, the next cone subsets are tried
   Cit cit(a, b);
   CIT::Initialization_options init;
   init.fix_anchors = true;
-  const CIT::Error_code ec = cit.initialize(a_to_b, b_to_a, init);
+  CIT::Error_code ec = cit.initialize(a_to_b, b_to_a, init);
+  const std::vector<std::vector<std::size_t>> ranked = r.cone_subsets_by_preference;
+  for(std::size_t k = 1; ec != CIT::OK && k < ranked.size(); ++k) {
+    options.cones = ranked[k];
+    r = CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, a_to_b, b_to_a,
+                                             options);
+    if(!r)
+      break;
+    ec = cit.initialize(a_to_b, b_to_a, init);
+  }
+  std::cout << "cones (landmark positions):";
+  for(std::size_t c : r.cones)
+    std::cout << ' ' << c;
+  std::cout << "\nlandmark error: mean " << r.landmark_error_mean << ", max "
+            << r.landmark_error_max << " of the bounding-box diagonal\n"
+            << "collapsed embedding triangles: " << r.collapsed_triangles[0] << " on A, "
+            << r.collapsed_triangles[1] << " on B (before the conductivity updates "
+            << r.collapsed_before_reweighting[0] << " and " << r.collapsed_before_reweighting[1]
+            << ")\n";
+  CIT::IO::write_vertex_images((out / "AtoB_initial.txt").string(), a, b, a_to_b);
+  CIT::IO::write_vertex_images((out / "BtoA_initial.txt").string(), b, a, b_to_a);
   if(ec != CIT::OK) {
     std::cerr << CIT::get_error_message(ec) << ": " << cit.message() << '\n';
     return EXIT_FAILURE;
@@ -152,10 +163,10 @@ int main(int argc, char** argv) {
   for(H h : halfedges(overlay))
     if(!is_border(h, overlay))
       uv[h] = CIT::interpolate_corner(corner_b[h], b, uv_b);
-  cit_render::Render_options options;
-  options.texture.squares_per_unit = 16;
+  cit_render::Render_options render;
+  render.texture.squares_per_unit = 16;
   std::string error;
-  if(!cit_render::write_checkerboard_png((out / "checker.png").string(), 512, options.texture,
+  if(!cit_render::write_checkerboard_png((out / "checker.png").string(), 512, render.texture,
                                          error) ||
      !CIT::IO::write_MTL((out / "B_on_A.mtl").string(), "B_texture", "checker.png", error) ||
      !CIT::IO::write_OBJ_with_texture_coordinates((out / "B_on_A.obj").string(), overlay,
@@ -172,9 +183,9 @@ int main(int argc, char** argv) {
   cit_render::Render_mesh picture;
   add_to_render(b, uv_b, box_a.xmin() - box_b.xmax() - gap, picture);
   add_to_render(overlay, uv, 0., picture);
-  options.width = 1200;
-  options.height = 600;
-  if(!cit_render::render_png((out / "B_checker_on_A.png").string(), picture, options, error)) {
+  render.width = 1200;
+  render.height = 600;
+  if(!cit_render::render_png((out / "B_checker_on_A.png").string(), picture, render, error)) {
     std::cerr << error << '\n';
     return EXIT_FAILURE;
   }

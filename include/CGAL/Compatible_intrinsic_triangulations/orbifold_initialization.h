@@ -29,6 +29,7 @@
 #include <numeric>
 #include <queue>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -108,6 +109,10 @@ struct Orbifold_initialization_result
   bool cones_chosen_automatically = false;
   /// number of cone subsets embedded (1 unless chosen automatically)
   std::size_t cone_trials = 0;
+  /// the cone subsets whose embeddings succeeded, best first (`cones` is the first): if no CIT
+  /// can be built from the images, the next subsets can be tried by passing them as
+  /// `Orbifold_initialization_options::cones` (as `cit_map` does)
+  std::vector<std::vector<std::size_t>> cone_subsets_by_preference;
   /// flipped (negatively oriented) embedding triangles of A and B
   std::array<std::size_t, 2> flipped_triangles = {{0, 0}};
   /// collapsed embedding triangles (zero area, or below `collapsed_relative_area`) of A and B
@@ -1057,6 +1062,7 @@ compute_orbifold_initial_images(const TriangleMesh& a,
   }
 
   // embed each candidate, keep the lowest mean landmark error
+  std::vector<std::tuple<int, double, std::vector<std::size_t>>> ranking;
   O::Trial best;
   bool have_best = false;
   std::string last_error;
@@ -1104,6 +1110,7 @@ compute_orbifold_initial_images(const TriangleMesh& a,
     trial.error_mean = trial.error_count > 0 ? sum / double(2 * trial.error_count) : 0.;
     // an embedding without collapsed triangles is preferred, then the lower error
     const bool collapsed = trial.emb[0].collapsed + trial.emb[1].collapsed > 0;
+    ranking.push_back({collapsed ? 1 : 0, trial.error_mean, cand});
     const bool best_collapsed = have_best && best.emb[0].collapsed + best.emb[1].collapsed > 0;
     if(!have_best || (best_collapsed && !collapsed) ||
        (collapsed == best_collapsed && trial.error_mean < best.error_mean))
@@ -1114,6 +1121,12 @@ compute_orbifold_initial_images(const TriangleMesh& a,
   }
   if(!have_best)
     return fail(last_status, "no cone choice gave a valid embedding; last: " + last_error);
+  std::stable_sort(ranking.begin(), ranking.end(), [](const auto& x, const auto& y) {
+    return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) < std::get<0>(y)
+                                            : std::get<1>(x) < std::get<1>(y);
+  });
+  for(const auto& t : ranking)
+    r.cone_subsets_by_preference.push_back(std::get<2>(t));
 
   // write the images
   std::vector<face_descriptor> fd[2];
