@@ -287,6 +287,36 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
   REQUIRE(cit.energy() < E0);
 }
 
+TEST_CASE("optimizer steps do not depend on the number of threads", "[optimization]") {
+  // the three line searches of a step run in their own threads and share the build slots
+  CIT::Demo_pair_options o;
+  o.target_faces = 800;
+  std::vector<CIT::Optimization_step> rows[3];
+  const int threads[3] = {1, 2, 3};
+  for(int k = 0; k < 3; ++k) {
+    Pair p;
+    CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+    CIT::Optimization_settings s;
+    s.max_steps = 6;
+    s.threads = threads[k];
+    const CIT::Optimization_report r = run_optimizer(cit, s, p);
+    REQUIRE(r.steps > 0);
+    rows[k] = r.rows;
+  }
+  for(int k = 1; k < 3; ++k) {
+    REQUIRE(rows[k].size() == rows[0].size());
+    for(std::size_t i = 0; i < rows[0].size(); ++i) {
+      INFO("threads " << threads[k] << ", step " << i);
+      CHECK(rows[k][i].energy == rows[0][i].energy);
+      CHECK(rows[k][i].step_size == rows[0][i].step_size);
+      CHECK(rows[k][i].cit_builds == rows[0][i].cit_builds);
+      CHECK(rows[k][i].first_order == rows[0][i].first_order);
+    }
+  }
+}
+
 TEST_CASE("ten optimizer steps on the vase lower the energy", "[optimization][data]") {
   Pair p;
   if(!load_vase(p))
