@@ -1457,15 +1457,14 @@ Run_result run_pair(const Pair_inputs& in,
                                                  : std::string())
                 << ", flipped " << r.flipped_triangles[0] << "/" << r.flipped_triangles[1]
                 << ", collapsed " << r.collapsed_triangles[0] << "/" << r.collapsed_triangles[1]
-                << " (before the conductivity updates " << r.collapsed_before_reweighting[0]
-                << "/" << r.collapsed_before_reweighting[1] << ", updates "
-                << r.reweighting_iterations[0] << "/" << r.reweighting_iterations[1]
-                << "), landmark error mean " << fixed(r.landmark_error_mean, 4) << " max "
-                << fixed(r.landmark_error_max, 4) << ", " << fixed(r.seconds, 2) << " s\n";
+                << " (before the conductivity updates " << r.collapsed_before_reweighting[0] << "/"
+                << r.collapsed_before_reweighting[1] << ", updates " << r.reweighting_iterations[0]
+                << "/" << r.reweighting_iterations[1] << "), landmark error mean "
+                << fixed(r.landmark_error_mean, 4) << " max " << fixed(r.landmark_error_max, 4)
+                << ", " << fixed(r.seconds, 2) << " s\n";
       if(cone_retries > 0)
         std::cout << prefix << "the CIT did not build from the images of the preferred cones: "
-                  << cone_retries << " more subset(s) tried, " << fixed(retry_seconds, 2)
-                  << " s\n";
+                  << cone_retries << " more subset(s) tried, " << fixed(retry_seconds, 2) << " s\n";
       if(r.collapsed_triangles[0] + r.collapsed_triangles[1] > 0)
         std::cout << prefix
                   << "warning: collapsed embedding triangles (a protrusion without a cone "

@@ -98,8 +98,7 @@ int main(int argc, char** argv) {
   const std::vector<std::vector<std::size_t>> ranked = r.cone_subsets_by_preference;
   for(std::size_t k = 1; ec != CIT::OK && k < ranked.size(); ++k) {
     options.cones = ranked[k];
-    r = CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, a_to_b, b_to_a,
-                                             options);
+    r = CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, a_to_b, b_to_a, options);
     if(!r)
       break;
     ec = cit.initialize(a_to_b, b_to_a, init);

@@ -4,10 +4,10 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_ORBIFOLD_INITIALIZATION_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_ORBIFOLD_INITIALIZATION_H
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Eigen_sparse_matrix.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Orbifold_Tutte_parameterizer_3.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -618,8 +618,8 @@ inline std::string embed(const Plain_mesh& m,
   double total_area_3 = 0;
   for(std::size_t f = 0; f < nf; ++f) {
     const auto& c = m.corners[f];
-    area_3[f] = std::sqrt(CGAL::squared_area(sm.point(Sv(c[0])), sm.point(Sv(c[1])),
-                                             sm.point(Sv(c[2]))));
+    area_3[f] =
+        std::sqrt(CGAL::squared_area(sm.point(Sv(c[0])), sm.point(Sv(c[1])), sm.point(Sv(c[2]))));
     total_area_3 += area_3[f];
   }
   // conductivity per mesh vertex, and per seam-mesh vertex index for the solver
@@ -631,136 +631,137 @@ inline std::string embed(const Plain_mesh& m,
   std::size_t best_iteration = 0;
   bool final_pass = false;
   for(std::size_t iteration = 0;; ++iteration) {
-  for(const auto& vi : indices)
-    conductivity_index[std::size_t(vi.second)] =
-        conductivity[std::size_t(target(vi.first.hd.tmhd, sm))];
-  SMP::Error_code ec;
-  {
-    Conductivity_scope scope(iteration == 0 ? nullptr : &conductivity_index);
-    ec = parameterizer.parameterize(mesh, bhd, cmap, uvmap, vimap);
-  }
-  if(ec != SMP::OK && (iteration == 0 || final_pass)) {
-    status = ORBIFOLD_EMBEDDING_FAILED;
-    return std::string("the orbifold Tutte embedding failed: ") + SMP::get_error_message(ec);
-  }
-  if(ec != SMP::OK) { // an update went too far: back to the best embedding
-    conductivity = best_conductivity;
-    e.reweighting_iterations = best_iteration;
-    final_pass = true;
-    continue;
-  }
+    for(const auto& vi : indices)
+      conductivity_index[std::size_t(vi.second)] =
+          conductivity[std::size_t(target(vi.first.hd.tmhd, sm))];
+    SMP::Error_code ec;
+    {
+      Conductivity_scope scope(iteration == 0 ? nullptr : &conductivity_index);
+      ec = parameterizer.parameterize(mesh, bhd, cmap, uvmap, vimap);
+    }
+    if(ec != SMP::OK && (iteration == 0 || final_pass)) {
+      status = ORBIFOLD_EMBEDDING_FAILED;
+      return std::string("the orbifold Tutte embedding failed: ") + SMP::get_error_message(ec);
+    }
+    if(ec != SMP::OK) { // an update went too far: back to the best embedding
+      conductivity = best_conductivity;
+      e.reweighting_iterations = best_iteration;
+      final_pass = true;
+      continue;
+    }
 
-  // corner uvs in Face_location order
-  e.uv.assign(nf, {});
-  e.area.assign(nf, 0.);
-  e.usable.assign(nf, 0);
-  e.flipped = e.collapsed = 0;
-  cone_angle.assign(cones.size(), 0.);
-  cone_positions.assign(cones.size(), {});
-  double total_area = 0;
-  for(std::size_t f = 0; f < nf; ++f) {
-    const Sf sf(static_cast<Smesh::size_type>(f));
-    const halfedge_descriptor h0 = halfedge(sf, mesh);
-    const halfedge_descriptor hs[3] = {prev(h0, mesh), h0, next(h0, mesh)};
-    for(int j = 0; j < 3; ++j) {
-      const vertex_descriptor vd = target(hs[j], mesh);
-      const int tv = int(std::size_t(target(vd.hd.tmhd, sm)));
-      const P2& p = uv_store.at(vd);
-      for(int k = 0; k < 3; ++k)
-        if(m.corners[f][std::size_t(k)] == tv)
-          e.uv[f][std::size_t(k)] = {{p.x(), p.y()}};
-    }
-    const auto& t = e.uv[f];
-    const CGAL::Orientation o =
-        CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
-    const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
-                            (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
-    e.area[f] = o == CGAL::COLLINEAR ? 0. : a;
-    total_area += std::abs(e.area[f]);
-    for(int k = 0; k < 3; ++k)
-      for(std::size_t i = 0; i < cones.size(); ++i)
-        if(m.corners[f][std::size_t(k)] == cones[i]) {
-          const auto& p = t[std::size_t(k)];
-          const auto& q = t[std::size_t((k + 1) % 3)];
-          const auto& r = t[std::size_t((k + 2) % 3)];
-          const double ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0], vy = r[1] - p[1];
-          cone_angle[i] += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
-          bool known = false;
-          for(const auto& c : cone_positions[i])
-            known = known || (std::abs(c[0] - p[0]) < 1e-12 && std::abs(c[1] - p[1]) < 1e-12);
-          if(!known)
-            cone_positions[i].push_back(p);
-        }
-  }
-  const double mean_area = total_area / double(nf);
-  e.min_area_ratio = std::numeric_limits<double>::infinity();
-  for(std::size_t f = 0; f < nf; ++f) {
-    // a flipped triangle below the collapse threshold is a collapsed one (rounding)
-    const double ratio = std::abs(e.area[f]) / mean_area;
-    e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
-    if(ratio < options.collapsed_relative_area)
-      ++e.collapsed;
-    else if(e.area[f] < 0)
-      ++e.flipped;
-    e.usable[f] = e.area[f] > 0;
-  }
-  // distortion: a face's share of the embedding's area over its share of the surface's
-  double min_distortion = std::numeric_limits<double>::infinity();
-  for(std::size_t f = 0; f < nf; ++f)
-    if(area_3[f] > 0)
-      min_distortion = (std::min)(min_distortion, e.area[f] > 0 ? (e.area[f] / total_area) /
-                                                                      (area_3[f] / total_area_3)
-                                                                : 0.);
-  e.min_distortion_ratio = min_distortion;
-  if(iteration == 0)
-    e.collapsed_before_reweighting = e.collapsed;
-  if(final_pass)
-    break;
-  // The embedding is updated while it has collapsed triangles or a face whose share of the
-  // embedding is below `reweighting_target_area_ratio` times its share of the surface; the best
-  // one (collapse-free, then the largest smallest ratio) is kept. (A flipped triangle during
-  // the updates is a collapsed one that rounding turned over: it is treated as collapsed.)
-  const bool clean = e.collapsed == 0 && e.flipped <= options.max_flipped_triangles;
-  const double score = clean ? min_distortion : -double(e.collapsed + e.flipped);
-  if(iteration == 0 || score > best_score) {
-    best_score = score;
-    best_conductivity = conductivity;
-    best_iteration = iteration;
-  }
-  const bool done = clean && min_distortion >= options.reweighting_target_area_ratio;
-  if(done || iteration >= options.max_reweighting_iterations || iteration >= best_iteration + 2) {
-    if(best_iteration == iteration)
-      break;
-    conductivity = best_conductivity; // the last updates made it worse
-    e.reweighting_iterations = best_iteration;
-    final_pass = true;
-    continue;
-  }
-  // Lower the conductivity where the embedding shrinks the surface: a harmonic map shrinks a
-  // protrusion without a cone exponentially along it, and a conductivity decreasing along the
-  // protrusion slows that decay. Each vertex's conductivity is multiplied by its area ratio
-  // (embedding over surface, both relative to their totals; geometric mean over its faces)
-  // below 1e-2, at most by 1e-16 per update (and kept above 1e-150). The solver divides each
-  // row by its diagonal, so that the rows of small conductivity are solved as accurately.
-  {
-    std::vector<double> log_ratio(num_vertices(sm), 0.);
-    std::vector<int> count(num_vertices(sm), 0);
+    // corner uvs in Face_location order
+    e.uv.assign(nf, {});
+    e.area.assign(nf, 0.);
+    e.usable.assign(nf, 0);
+    e.flipped = e.collapsed = 0;
+    cone_angle.assign(cones.size(), 0.);
+    cone_positions.assign(cones.size(), {});
+    double total_area = 0;
     for(std::size_t f = 0; f < nf; ++f) {
-      const double r = area_3[f] > 0 && e.area[f] > 0
-                           ? (e.area[f] / total_area) / (area_3[f] / total_area_3)
-                           : 1e-30;
-      for(int v : m.corners[f]) {
-        log_ratio[std::size_t(v)] += std::log(r);
-        ++count[std::size_t(v)];
+      const Sf sf(static_cast<Smesh::size_type>(f));
+      const halfedge_descriptor h0 = halfedge(sf, mesh);
+      const halfedge_descriptor hs[3] = {prev(h0, mesh), h0, next(h0, mesh)};
+      for(int j = 0; j < 3; ++j) {
+        const vertex_descriptor vd = target(hs[j], mesh);
+        const int tv = int(std::size_t(target(vd.hd.tmhd, sm)));
+        const P2& p = uv_store.at(vd);
+        for(int k = 0; k < 3; ++k)
+          if(m.corners[f][std::size_t(k)] == tv)
+            e.uv[f][std::size_t(k)] = {{p.x(), p.y()}};
       }
+      const auto& t = e.uv[f];
+      const CGAL::Orientation o =
+          CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
+      const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
+                              (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
+      e.area[f] = o == CGAL::COLLINEAR ? 0. : a;
+      total_area += std::abs(e.area[f]);
+      for(int k = 0; k < 3; ++k)
+        for(std::size_t i = 0; i < cones.size(); ++i)
+          if(m.corners[f][std::size_t(k)] == cones[i]) {
+            const auto& p = t[std::size_t(k)];
+            const auto& q = t[std::size_t((k + 1) % 3)];
+            const auto& r = t[std::size_t((k + 2) % 3)];
+            const double ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0], vy = r[1] - p[1];
+            cone_angle[i] += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+            bool known = false;
+            for(const auto& c : cone_positions[i])
+              known = known || (std::abs(c[0] - p[0]) < 1e-12 && std::abs(c[1] - p[1]) < 1e-12);
+            if(!known)
+              cone_positions[i].push_back(p);
+          }
     }
-    for(std::size_t v = 0; v < conductivity.size(); ++v)
-      if(count[v] > 0) {
-        const double r = std::exp(log_ratio[v] / count[v]) / 1e-2;
-        conductivity[v] = (std::max)(1e-150, conductivity[v] * (std::max)(1e-16, (std::min)(1., r)));
+    const double mean_area = total_area / double(nf);
+    e.min_area_ratio = std::numeric_limits<double>::infinity();
+    for(std::size_t f = 0; f < nf; ++f) {
+      // a flipped triangle below the collapse threshold is a collapsed one (rounding)
+      const double ratio = std::abs(e.area[f]) / mean_area;
+      e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
+      if(ratio < options.collapsed_relative_area)
+        ++e.collapsed;
+      else if(e.area[f] < 0)
+        ++e.flipped;
+      e.usable[f] = e.area[f] > 0;
+    }
+    // distortion: a face's share of the embedding's area over its share of the surface's
+    double min_distortion = std::numeric_limits<double>::infinity();
+    for(std::size_t f = 0; f < nf; ++f)
+      if(area_3[f] > 0)
+        min_distortion =
+            (std::min)(min_distortion,
+                       e.area[f] > 0 ? (e.area[f] / total_area) / (area_3[f] / total_area_3) : 0.);
+    e.min_distortion_ratio = min_distortion;
+    if(iteration == 0)
+      e.collapsed_before_reweighting = e.collapsed;
+    if(final_pass)
+      break;
+    // The embedding is updated while it has collapsed triangles or a face whose share of the
+    // embedding is below `reweighting_target_area_ratio` times its share of the surface; the best
+    // one (collapse-free, then the largest smallest ratio) is kept. (A flipped triangle during
+    // the updates is a collapsed one that rounding turned over: it is treated as collapsed.)
+    const bool clean = e.collapsed == 0 && e.flipped <= options.max_flipped_triangles;
+    const double score = clean ? min_distortion : -double(e.collapsed + e.flipped);
+    if(iteration == 0 || score > best_score) {
+      best_score = score;
+      best_conductivity = conductivity;
+      best_iteration = iteration;
+    }
+    const bool done = clean && min_distortion >= options.reweighting_target_area_ratio;
+    if(done || iteration >= options.max_reweighting_iterations || iteration >= best_iteration + 2) {
+      if(best_iteration == iteration)
+        break;
+      conductivity = best_conductivity; // the last updates made it worse
+      e.reweighting_iterations = best_iteration;
+      final_pass = true;
+      continue;
+    }
+    // Lower the conductivity where the embedding shrinks the surface: a harmonic map shrinks a
+    // protrusion without a cone exponentially along it, and a conductivity decreasing along the
+    // protrusion slows that decay. Each vertex's conductivity is multiplied by its area ratio
+    // (embedding over surface, both relative to their totals; geometric mean over its faces)
+    // below 1e-2, at most by 1e-16 per update (and kept above 1e-150). The solver divides each
+    // row by its diagonal, so that the rows of small conductivity are solved as accurately.
+    {
+      std::vector<double> log_ratio(num_vertices(sm), 0.);
+      std::vector<int> count(num_vertices(sm), 0);
+      for(std::size_t f = 0; f < nf; ++f) {
+        const double r = area_3[f] > 0 && e.area[f] > 0
+                             ? (e.area[f] / total_area) / (area_3[f] / total_area_3)
+                             : 1e-30;
+        for(int v : m.corners[f]) {
+          log_ratio[std::size_t(v)] += std::log(r);
+          ++count[std::size_t(v)];
+        }
       }
-  }
-  ++e.reweighting_iterations;
+      for(std::size_t v = 0; v < conductivity.size(); ++v)
+        if(count[v] > 0) {
+          const double r = std::exp(log_ratio[v] / count[v]) / 1e-2;
+          conductivity[v] =
+              (std::max)(1e-150, conductivity[v] * (std::max)(1e-16, (std::min)(1., r)));
+        }
+    }
+    ++e.reweighting_iterations;
   }
   if(e.flipped > options.max_flipped_triangles) {
     status = ORBIFOLD_EMBEDDING_FOLDED;
