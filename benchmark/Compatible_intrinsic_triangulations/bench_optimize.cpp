@@ -66,6 +66,7 @@ void run(
      << ", \"cit_builds_per_step_median\": " << median(builds) << ", \"threads\": " << threads
      << ", \"mode_switches\": " << rep.mode_switches << ", \"history\": " << history_size
      << ", \"history_resets\": " << rep.history_resets
+     << ", \"transport_failures\": " << rep.transport_failures
      << ", \"initial_laplacian_weight\": " << initial_laplacian_weight
      << ", \"energy_decrease_threshold\": " << energy_threshold
      << ", \"stage_seconds\": {\"derivatives\": " << rep.derivative_seconds

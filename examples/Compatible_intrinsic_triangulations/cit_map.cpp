@@ -512,6 +512,8 @@ output files (in DIR):
                         optimization       steps (accepted), converged, status ("converged" |
                                            "max_steps" | "cancelled" | "not_compatible"),
                                            mode_switches, cit_builds (line-search trials),
+                                           history_resets, transport_failures (frame transports
+                                           that fell back to the identity),
                                            step_seconds_median; null with --steps 0 or if no CIT
                                            was built
                         overlay            status ("ok" | "failed"), message, build_s (seconds
@@ -1711,6 +1713,8 @@ Run_result run_pair(const Pair_inputs& in,
     o["status"] = CIT::to_string(r.status);
     o["mode_switches"] = r.mode_switches;
     o["cit_builds"] = r.cit_builds;
+    o["history_resets"] = r.history_resets;
+    o["transport_failures"] = r.transport_failures;
     if(step_seconds.empty()) {
       o["step_seconds_median"] = Json();
     } else {

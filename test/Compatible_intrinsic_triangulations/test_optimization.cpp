@@ -416,6 +416,7 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     }
     REQUIRE(second.energy() == Approx(whole.energy()).epsilon(1e-12));
     REQUIRE(r_second.history_resets == r_whole.history_resets);
+    REQUIRE(r_second.transport_failures == r_whole.transport_failures);
     if(anchored)
       for(int v = 0; v < second.triangulation(0).number_of_original_vertices(); ++v)
         REQUIRE(second.vertex_kind(0, v) == whole.vertex_kind(0, v));

@@ -103,6 +103,9 @@ struct Optimization_report
   int cit_builds = 0;             ///< CITs built in total
   double seconds = 0;             ///< total time
   int history_resets = 0;         ///< times the temporal-smoothing history was cleared
+  /// frame transports (of the preconditioner along the input edges' images, or of the history
+  /// along an image's path) that could not be followed and fell back to the identity
+  int transport_failures = 0;
   /// seconds spent in this run on the derivatives and the preconditioner
   double derivative_seconds = 0;
   /// seconds spent on the descent directions (factorization and solves)

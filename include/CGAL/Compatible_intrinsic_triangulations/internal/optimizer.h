@@ -194,6 +194,7 @@ public:
     report.line_search_seconds = m_stage_seconds[2];
     report.transport_seconds = m_stage_seconds[3];
     report.history_resets = m_history_resets;
+    report.transport_failures = m_transport_failures;
     if(checkpoint_failed)
       return report;
     if(last_checkpoint != report.steps && !checkpoint())
@@ -272,7 +273,7 @@ private:
         return false;
       }
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 2\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+      os << "cit-optimizer-checkpoint 3\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
          << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
@@ -284,8 +285,8 @@ private:
       os << ' ';
       write_hex(os, m_smax);
       os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
-         << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << "\nrows "
-         << report.rows.size() << '\n';
+         << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << ' '
+         << m_transport_failures << "\nrows " << report.rows.size() << '\n';
       for(const Optimization_step& r : report.rows) {
         os << r.step << ' ';
         write_hex(os, r.energy);
@@ -348,8 +349,10 @@ private:
     };
     std::string tag;
     int version = 0;
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version != 2)
-      return bad("not an optimizer checkpoint (version 2)");
+    // version 3 adds the transport failures to the state line
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" ||
+       (version != 2 && version != 3))
+      return bad("not an optimizer checkpoint (version 2 or 3)");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -367,7 +370,8 @@ private:
     if(!(is >> tag >> report.steps) || tag != "state" || !read_hex(is, st.wL) ||
        !read_hex(is, m_smax) ||
        !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
-         report.cit_builds >> m_history_resets))
+         report.cit_builds >> m_history_resets) ||
+       (version >= 3 && !(is >> m_transport_failures)))
       return bad("bad state line");
     st.first_order = first_order != 0;
     std::size_t nrows = 0;
