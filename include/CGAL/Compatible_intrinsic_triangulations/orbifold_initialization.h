@@ -67,10 +67,10 @@ struct Orbifold_initialization_options
   /// not rejected, and points are never located in them.
   double collapsed_relative_area = 1e-14;
   /// largest number of conductivity updates of an embedding with collapsed or much shrunk
-  /// triangles (see `reweighting_target_area_ratio`): the
-  /// Laplacian weights of each edge are scaled by the conductivity of its ends, lowered where
-  /// the embedding shrinks the surface (see the manual); the weights stay positive, so that the
-  /// embedding stays a bijective orbifold Tutte embedding. 0 disables the updates.
+  /// triangles (see `reweighting_target_area_ratio`): the Laplacian weight of each edge is
+  /// scaled by the conductivities of its ends, lowered where the embedding shrinks the surface
+  /// (see the manual); the weights stay positive, so that the embedding stays a bijective
+  /// orbifold Tutte embedding. 0 disables the updates.
   std::size_t max_reweighting_iterations = 40;
   /// the updates stop once no triangle is collapsed and every face's share of the embedding's
   /// area is at least this fraction of its share of the surface's area
@@ -122,8 +122,8 @@ struct Orbifold_initialization_result
   /// collapsed embedding triangles of A and B before the conductivity updates (equal to
   /// `collapsed_triangles` when there were none)
   std::array<std::size_t, 2> collapsed_before_reweighting = {{0, 0}};
-  /// conductivity updates made for A and B (0 when the plain embedding had no collapsed
-  /// triangle)
+  /// conductivity updates kept for A and B (0 when the plain embedding already had no collapsed
+  /// triangle and met `Orbifold_initialization_options::reweighting_target_area_ratio`)
   std::array<std::size_t, 2> reweighting_iterations = {{0, 0}};
   /// points of A (resp. B) not inside any triangle of the other tiling, located at the
   /// nearest triangle instead
