@@ -13,13 +13,10 @@
 // 3. gives B a spherical texture atlas and carries it onto A through the overlay:
 //    OUT/B_on_A.obj + B_on_A.mtl + checker.png, and OUT/B_checker_on_A.png (left B, right A).
 
-#include "render_png.h" // first: it compiles the stb implementations
+#include "texture_on_overlay.h" // first: it compiles the stb implementations (render_png.h)
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
-#include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
-#include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 #include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
 
@@ -41,21 +38,6 @@ typedef Mesh::Vertex_index V;
 typedef Mesh::Halfedge_index H;
 typedef Mesh::Property_map<H, K::Point_2> UV_map;
 namespace fs = std::filesystem;
-
-// appends `mesh` with its per-corner texture coordinates to `r`, shifted by `offset` along x
-void add_to_render(const Mesh& mesh, UV_map uv, double offset, cit_render::Render_mesh& r) {
-  const int first = int(r.positions.size());
-  for(V v : vertices(mesh))
-    r.positions.push_back({{mesh.point(v).x() + offset, mesh.point(v).y(), mesh.point(v).z()}});
-  for(Mesh::Face_index f : faces(mesh)) {
-    r.polygons.emplace_back();
-    r.uvs.emplace_back();
-    for(H h : halfedges_around_face(halfedge(f, mesh), mesh)) {
-      r.polygons.back().push_back(first + int(target(h, mesh)));
-      r.uvs.back().push_back({{uv[h].x(), uv[h].y()}});
-    }
-  }
-}
 
 int main(int argc, char** argv) {
   if(argc < 5 || argc > 7) {
@@ -144,47 +126,15 @@ int main(int argc, char** argv) {
   }
 
   // ---- B's spherical texture atlas carried onto A through the overlay, per polygon corner
-  Mesh overlay; // the common refinement, at its positions on A
-  auto on_a = overlay.add_property_map<V, Face_location>("v:on_a").first;
-  auto on_b = overlay.add_property_map<V, Face_location>("v:on_b").first;
-  auto corner_a = overlay.add_property_map<H, Face_location>("h:on_a").first;
-  auto corner_b = overlay.add_property_map<H, Face_location>("h:on_b").first;
-  if(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b) != CIT::OK) {
-    std::cerr << "overlay: " << cit.overlay_message() << '\n';
-    return EXIT_FAILURE;
-  }
   UV_map uv_b = b.add_property_map<H, K::Point_2>("h:uv").first;
   if(!CIT::compute_spherical_uv_atlas(b, uv_b)) {
     std::cerr << "no texture atlas for B\n";
     return EXIT_FAILURE;
   }
-  UV_map uv = overlay.add_property_map<H, K::Point_2>("h:uv").first;
-  for(H h : halfedges(overlay))
-    if(!is_border(h, overlay))
-      uv[h] = CIT::interpolate_corner(corner_b[h], b, uv_b);
-  cit_render::Render_options render;
-  render.texture.squares_per_unit = 16;
   std::string error;
-  if(!cit_render::write_checkerboard_png((out / "checker.png").string(), 512, render.texture,
-                                         error) ||
-     !CIT::IO::write_MTL((out / "B_on_A.mtl").string(), "B_texture", "checker.png", error) ||
-     !CIT::IO::write_OBJ_with_texture_coordinates((out / "B_on_A.obj").string(), overlay,
-                                                  overlay.points(), uv, "B_on_A.mtl", "B_texture",
-                                                  error))
-  {
-    std::cerr << error << '\n';
-    return EXIT_FAILURE;
-  }
-  // one picture, looking along -z: B on the left, A with B's checkerboard on the right
-  const CGAL::Bbox_3 box_a = CGAL::bbox_3(a.points().begin(), a.points().end());
-  const CGAL::Bbox_3 box_b = CGAL::bbox_3(b.points().begin(), b.points().end());
-  const double gap = 0.1 * (box_a.xmax() - box_a.xmin());
-  cit_render::Render_mesh picture;
-  add_to_render(b, uv_b, box_a.xmin() - box_b.xmax() - gap, picture);
-  add_to_render(overlay, uv, 0., picture);
-  render.width = 1200;
-  render.height = 600;
-  if(!cit_render::render_png((out / "B_checker_on_A.png").string(), picture, render, error)) {
+  std::size_t polygons = 0, overlay_vertices = 0;
+  if(!cit_examples::write_texture_on_overlay(cit, a, b, uv_b, out, error, polygons,
+                                             overlay_vertices)) {
     std::cerr << error << '\n';
     return EXIT_FAILURE;
   }

@@ -132,20 +132,16 @@ void check_gradient(const Cit& cit, const char* name) {
 } // namespace
 
 TEST_CASE("energy gradient of generated pairs", "[optimization]") {
-  CIT::Demo_pair_options o;
-  o.target_faces = 1500;
   Pair p;
-  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  make_generated_pair(p, 1500);
   Cit cit(p.a, p.b);
   REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
   check_gradient(cit, "genus 1");
 }
 
 TEST_CASE("map derivatives do not depend on the number of threads", "[optimization]") {
-  CIT::Demo_pair_options o;
-  o.target_faces = 1500;
   Pair p;
-  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  make_generated_pair(p, 1500);
   Cit cit(p.a, p.b);
   REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
   CIT::internal::Map_derivatives one, four;
@@ -221,10 +217,8 @@ void check_transport(Cit& cit, const char* name) {
 } // namespace
 
 TEST_CASE("temporal transport follows the displacement", "[optimization]") {
-  CIT::Demo_pair_options o;
-  o.target_faces = 1500;
   Pair p;
-  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  make_generated_pair(p, 1500);
   Cit cit(p.a, p.b);
   REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
   check_transport(cit, "genus 1");
@@ -270,10 +264,8 @@ run_optimizer(Cit& cit, const CIT::Optimization_settings& s, const Pair& p) {
 } // namespace
 
 TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
-  CIT::Demo_pair_options o;
-  o.target_faces = 800;
   Pair p;
-  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  make_generated_pair(p, 800);
   Cit cit(p.a, p.b);
   REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
   const double E0 = cit.energy();
@@ -289,13 +281,11 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
 
 TEST_CASE("optimizer steps do not depend on the number of threads", "[optimization]") {
   // the three line searches of a step run in their own threads and share the build slots
-  CIT::Demo_pair_options o;
-  o.target_faces = 800;
   std::vector<CIT::Optimization_step> rows[3];
   const int threads[3] = {1, 2, 3};
   for(int k = 0; k < 3; ++k) {
     Pair p;
-    CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+    make_generated_pair(p, 800);
     Cit cit(p.a, p.b);
     REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
     CIT::Optimization_settings s;

@@ -8,6 +8,7 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
+#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 
 namespace cit_test {
 
@@ -24,6 +25,14 @@ struct Pair
     b_img = b.add_property_map<Mesh::Vertex_index, Loc>("v:image").first;
   }
 };
+
+/// fills `p` with a generated genus-1 pair of about `target_faces` faces per mesh and its exact
+/// vertex images (demo_pairs.h, default options otherwise)
+inline void make_generated_pair(Pair& p, std::size_t target_faces) {
+  CIT::Demo_pair_options o;
+  o.target_faces = target_faces;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+}
 
 /// loads the shared vase pair and its images; false (with a warning) if the data set is absent
 inline bool load_vase(Pair& p) {
