@@ -335,7 +335,7 @@ struct Embedding
   std::vector<Motion> tiles;                            // identity first
   std::size_t flipped = 0, collapsed = 0;
   std::size_t collapsed_before_reweighting = 0, reweighting_iterations = 0;
-  double min_area_ratio = 0, min_distortion_ratio = 0;
+  double min_area_ratio = 0;
   // grid
   double x0 = 0, y0 = 0, cell = 1;
   int nx = 1, ny = 1;
@@ -711,7 +711,6 @@ inline std::string embed(const Plain_mesh& m,
         min_distortion =
             (std::min)(min_distortion,
                        e.area[f] > 0 ? (e.area[f] / total_area) / (area_3[f] / total_area_3) : 0.);
-    e.min_distortion_ratio = min_distortion;
     if(iteration == 0)
       e.collapsed_before_reweighting = e.collapsed;
     if(final_pass)
