@@ -15,6 +15,8 @@
 
 #include "bench_common.h"
 
+#include <iomanip>
+
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 
 using namespace cit_bench;
@@ -50,8 +52,10 @@ void run(
       builds.push_back(r.cit_builds);
     }
     last = r.seconds;
-    std::cerr << name << " step " << r.step << " energy " << r.energy << " (" << r.cit_builds
-              << " CITs, " << r.seconds << " s)\n";
+    std::cerr << name << " step " << r.step << " energy " << std::setprecision(10) << r.energy
+              << std::setprecision(6) << " (" << (r.first_order ? "first" : "second")
+              << " order, step " << r.step_size << ", " << r.cit_builds << " CITs, " << r.seconds
+              << " s)\n";
     return true;
   };
   const double E0 = cit.energy();

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <chrono>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -20,6 +21,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -45,6 +47,9 @@ struct Initialization_options
   double zero_weight = 1e-12;
   /// relative area margin of every flip (see `Signpost_tolerances`)
   double flip_min_relative_area = 1e-6;
+  /// threads for the insertion of the images and the Delaunay flips (the two models are
+  /// processed at once with 2 or more); the result does not depend on it
+  int threads = 1;
 };
 
 /// \ingroup PkgCITRef
@@ -206,12 +211,53 @@ public:
       c.area_scale[s] = 1 / std::sqrt(m_sp[s].total_area());
       m_sp[s].tolerances().flip_min_relative_area = options.flip_min_relative_area;
     }
-    auto t = Clock::now();
-    for(int s = 0; s < 2; ++s) {
-      const Error_code ec = c.insert_images(s, images[s], m_message);
-      if(ec != OK)
-        return ec;
+    // the images of each model's vertices inserted into the other, and that other model's
+    // Delaunay flips: the two directions touch disjoint data, so that they may run at once
+    std::array<Error_code, 2> side_error{{OK, OK}};
+    std::array<std::string, 2> side_message;
+    std::array<int, 2> insertions{{0, 0}}, flips{{0, 0}};
+    std::array<double, 2> insert_seconds{{0, 0}}, delaunay_seconds{{0, 0}};
+    auto insert_and_flip = [&](int from) {
+      auto t0 = Clock::now();
+      side_error[from] = c.insert_images(from, images[from], side_message[from], insertions[from]);
+      insert_seconds[from] = c.seconds_since(t0);
+      if(side_error[from] != OK)
+        return;
+      t0 = Clock::now();
+      flips[from] = c.delaunay(1 - from);
+      delaunay_seconds[from] = c.seconds_since(t0);
+    };
+    if(options.threads > 1) {
+      std::exception_ptr failure;
+      std::thread helper([&] {
+        try {
+          insert_and_flip(1);
+        } catch(...) {
+          failure = std::current_exception();
+        }
+      });
+      try {
+        insert_and_flip(0);
+      } catch(...) {
+        helper.join();
+        throw;
+      }
+      helper.join();
+      if(failure)
+        std::rethrow_exception(failure);
+    } else {
+      insert_and_flip(0);
+      insert_and_flip(1);
     }
+    for(int s = 0; s < 2; ++s)
+      if(side_error[s] != OK) {
+        m_message = side_message[s];
+        return side_error[s];
+      }
+    c.stats.insertions = insertions[0] + insertions[1];
+    c.stats.delaunay_flips = flips[0] + flips[1];
+    c.stats.seconds_insert = insert_seconds[0] + insert_seconds[1];
+    c.stats.seconds_delaunay = delaunay_seconds[0] + delaunay_seconds[1];
     if(m_sp[0].number_of_vertices() != m_sp[1].number_of_vertices()) {
       m_message = "the vertex-to-vertex images are not mutual: the two intrinsic meshes have " +
                   std::to_string(m_sp[0].number_of_vertices()) + " and " +
@@ -228,14 +274,8 @@ public:
       for(int s = 0; s < 2; ++s)
         for(int v = 0; v < c.n[s]; ++v)
           c.anchor[s][v] = c.is_merged(s, v);
-    c.stats.seconds_insert = c.seconds_since(t);
 
-    t = Clock::now();
-    c.delaunay();
-    c.rebuild_maps();
-    c.stats.seconds_delaunay = c.seconds_since(t);
-
-    t = Clock::now();
+    auto t = Clock::now();
     c.merge_nearby_vertex_pairs();
     c.stats.seconds_merge_nearby = c.seconds_since(t);
 

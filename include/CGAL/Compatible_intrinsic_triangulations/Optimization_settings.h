@@ -46,6 +46,12 @@ struct Optimization_settings
   double initial_laplacian_weight = 1;
   /// each second-order step tries `wL * factor^l` for l = -1, 0, 1 and keeps the best
   double laplacian_weight_factor = 1.2;
+  /// true: a full line search (maximum step, then backtracking) along each of the three
+  /// directions, as the reference implementation does; false: the full search along the
+  /// direction of the current weight (l = 0), the two others built at the step it accepts
+  /// (two CIT builds instead of two searches: the three directions differ little), with full
+  /// searches for them only when the l = 0 search finds no step
+  bool search_every_laplacian_weight = false;
   /// the factor by which the maximum step grows or shrinks while it is searched
   double max_step_factor = 1.2;
   /// the factor by which a step is shortened while the Armijo condition fails

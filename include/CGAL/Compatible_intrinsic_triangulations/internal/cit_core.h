@@ -352,10 +352,14 @@ public:
   }
 
   // ================================================================ stages
-  /// inserts the images of `from`'s vertices into the other model
-  Error_code
-  insert_images(int from, const std::vector<Surface_point>& images, std::string& message) {
+  /// inserts the images of `from`'s vertices into the other model; touches only that model's
+  /// data (so that both directions may run at once), counting the insertions in `insertions`
+  Error_code insert_images(int from,
+                           const std::vector<Surface_point>& images,
+                           std::string& message,
+                           int& insertions) {
     const int to = 1 - from;
+    insertions = 0;
     {
       // two vertices with exactly the same image cannot both be inserted
       std::vector<int> order(n[from]);
@@ -391,7 +395,7 @@ public:
           return ERROR_INCONSISTENT_VERTEX_IMAGES;
         }
         id[to][v] = plain_id(from, i);
-        ++stats.insertions;
+        ++insertions;
       }
     }
     return OK;
@@ -400,7 +404,11 @@ public:
   /// restricted intrinsic Delaunay flipping on both models
   void delaunay() {
     for(int s = 0; s < 2; ++s)
-      stats.delaunay_flips += tri[s].flip_to_delaunay([&](int e) { return flippable(s, e); });
+      stats.delaunay_flips += delaunay(s);
+  }
+  /// restricted intrinsic Delaunay flipping of one model (touches only its data); the flips
+  int delaunay(int side) {
+    return tri[side].flip_to_delaunay([&](int e) { return flippable(side, e); });
   }
 
   /// collapses compatible (original, inserted) edges whose inserted end lies within the snap
@@ -797,6 +805,27 @@ public:
       return std::find(interior_edges.begin(), interior_edges.end(), e) != interior_edges.end();
     }
   };
+
+  /// whether every element of the patch is still alive
+  bool is_alive(const Patch& P) const {
+    const Triangulation& t = T(P.side);
+    for(int f : P.faces)
+      if(!t.face_alive(f))
+        return false;
+    for(const std::vector<int>* v : {&P.vertices, &P.interior_vertices, &P.boundary_vertices})
+      for(int x : *v)
+        if(!t.vertex_alive(x))
+          return false;
+    for(const std::vector<int>* v : {&P.interior_edges, &P.boundary_edges})
+      for(int e : *v)
+        if(!t.edge_alive(e))
+          return false;
+    for(const std::vector<int>& loop : P.loops)
+      for(int h : loop)
+        if(!t.edge_alive(h >> 1))
+          return false;
+    return true;
+  }
 
   std::vector<char> face_compatibility(int side) const {
     const Triangulation& t = T(side);
@@ -1207,6 +1236,10 @@ public:
     const auto t0 = std::chrono::steady_clock::now();
     int merges = 0;
     for(auto& pp : extract_patches(vertex_adjacency)) {
+      // a collapse for an earlier patch may have removed elements of this one (patches can
+      // share vertices): its description is stale, so it waits for the next round
+      if(!is_alive(pp.first) || !is_alive(pp.second))
+        continue;
       int pattern = -1;
       const std::vector<std::vector<int>> groups =
           match_patterns(pp.first, pp.second, vertex_adjacency, pattern);

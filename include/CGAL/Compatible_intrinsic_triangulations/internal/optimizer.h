@@ -12,25 +12,23 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Optimization_settings.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/parallel.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
-#ifdef CGAL_CIT_USE_CHOLMOD
-#include <Eigen/CholmodSupport>
-#endif
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,33 +36,6 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
-
-/// at most `count` holders at a time (a counting semaphore): the line searches of one step
-/// run in their own threads and take a slot for each CIT they build, so that the slots stay
-/// busy while fewer searches than slots remain
-class Build_slots
-{
-public:
-  explicit Build_slots(int count)
-    : m_free(count) {}
-  void acquire() {
-    std::unique_lock<std::mutex> lock(m_mutex);
-    m_available.wait(lock, [this] { return m_free > 0; });
-    --m_free;
-  }
-  void release() {
-    {
-      std::lock_guard<std::mutex> lock(m_mutex);
-      ++m_free;
-    }
-    m_available.notify_one();
-  }
-
-private:
-  std::mutex m_mutex;
-  std::condition_variable m_available;
-  int m_free;
-};
 
 inline Eigen::Matrix2d rotation_2(double a) {
   Eigen::Matrix2d R;
@@ -272,7 +243,7 @@ private:
         return false;
       }
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 3\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+      os << "cit-optimizer-checkpoint 4\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
          << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
@@ -285,7 +256,15 @@ private:
       write_hex(os, m_smax);
       os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
          << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << ' '
-         << m_transport_failures << "\nrows " << report.rows.size() << '\n';
+         << m_transport_failures << '\n';
+      // the fill-reducing ordering of the factorizations (with the flops it gave), so that the
+      // resumed run factorizes alike
+      const std::vector<int>& ordering = m_cholesky.ordering();
+      os << "ordering " << ordering.size() << ' ';
+      write_hex(os, m_cholesky.ordering_flops());
+      for(int i : ordering)
+        os << ' ' << i;
+      os << "\nrows " << report.rows.size() << '\n';
       for(const Optimization_step& r : report.rows) {
         os << r.step << ' ';
         write_hex(os, r.energy);
@@ -348,10 +327,9 @@ private:
     };
     std::string tag;
     int version = 0;
-    // version 3 adds the transport failures to the state line
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" ||
-       (version != 2 && version != 3))
-      return bad("not an optimizer checkpoint (version 2 or 3)");
+    // version 3 adds the transport failures to the state line, version 4 the ordering line
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 4)
+      return bad("not an optimizer checkpoint (versions 2 to 4)");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -373,6 +351,21 @@ private:
        (version >= 3 && !(is >> m_transport_failures)))
       return bad("bad state line");
     st.first_order = first_order != 0;
+    std::vector<int> ordering;
+    double ordering_flops = 0;
+    if(version >= 4) {
+      std::size_t n = 0;
+      if(!(is >> tag >> n) || tag != "ordering" ||
+         (n != 0 && n != 2 * std::size_t(m_n[0] + m_n[1])) || !read_hex(is, ordering_flops))
+        return bad("bad ordering line");
+      ordering.resize(n);
+      std::vector<char> seen(n, 0);
+      for(int& i : ordering) {
+        if(!(is >> i) || i < 0 || std::size_t(i) >= n || seen[i])
+          return bad("the ordering is not a permutation");
+        seen[i] = 1;
+      }
+    }
     std::size_t nrows = 0;
     if(!(is >> tag >> nrows) || tag != "rows" || nrows == 0 || nrows > 100000000)
       return bad("bad rows line");
@@ -440,6 +433,7 @@ private:
       return bad("the rebuilt CIT has energy " + std::to_string(m_cit.energy()) +
                  " instead of the saved " + std::to_string(report.rows.back().energy));
     m_history = std::move(history);
+    m_cholesky.set_ordering(std::move(ordering), ordering_flops);
     return true;
   }
 
@@ -533,15 +527,17 @@ private:
     return T;
   }
 
-  // S (metric), M (mass) and the preconditioner P = (S L)^T M (S L) + D of the current CIT
+  // S (metric), M (mass) and the preconditioner P = (S L)^T M (S L) + D of the current CIT;
+  // the two sides (their own rows and columns) on two threads when there are several
   void build_preconditioner(const Map_derivatives& D, const Images& x) {
     const int N = D.size();
     const Overlay_data& ov = m_cit.overlay().data;
     const bool have_images = m_cit.overlay_status() == OK;
-    std::vector<Eigen::Triplet<double>> Lt, St, Mt;
+    std::array<std::vector<Eigen::Triplet<double>>, 2> Lt, St, Mt;
+    std::array<int, 2> failures{{0, 0}};
     m_S.assign(m_n[0] + m_n[1], Eigen::Matrix2d::Zero());
     m_S_unscaled = m_S;
-    for(int s = 0; s < 2; ++s) {
+    auto side = [&](int s) {
       const Tri& Q = m_cit.core().tri[1 - s];
       const Triangulation& IQ = Q.input();
       const Triangulation& IP = m_cit.core().tri[s].input();
@@ -557,7 +553,7 @@ private:
         const int k = s == 0 ? i : m_n[0] + i;
         const int r = dof(s, i);
         if(D.fixed[k]) {
-          Mt.emplace_back(r, r, 0.0);
+          Mt[s].emplace_back(r, r, 0.0);
           continue;
         }
         const int F = variable_face(IQ, x[s][i]);
@@ -565,12 +561,12 @@ private:
         m_S[k] = scale_q * m_S_unscaled[k];
         for(int a = 0; a < 2; ++a) {
           for(int b = 0; b < 2; ++b)
-            St.emplace_back(r + a, r + b, m_S[k](a, b));
-          Mt.emplace_back(r + a, r + a, mass[i]);
+            St[s].emplace_back(r + a, r + b, m_S[k](a, b));
+          Mt[s].emplace_back(r + a, r + a, mass[i]);
         }
       }
       if(!have_images)
-        continue;
+        return;
       // connection Laplacian over the input edges of P, transported along their images on Q
       std::vector<Surface_point> pts;
       for(int E = 0; E < IP.edges_capacity(); ++E) {
@@ -587,7 +583,7 @@ private:
         const Eigen::Matrix2d R =
             transport_along(Q, pts, variable_face(IQ, x[s][i]), variable_face(IQ, x[s][j]), ok);
         if(!ok)
-          ++m_transport_failures;
+          ++failures[s];
         // barycentric transport from i's frame to j's
         const Eigen::Matrix2d t = m_S_unscaled[kj].inverse() * R * m_S_unscaled[ki];
         const Eigen::Matrix2d ti = t.inverse();
@@ -596,18 +592,25 @@ private:
         for(int a = 0; a < 2; ++a)
           for(int b = 0; b < 2; ++b) {
             if(a == b) {
-              Lt.emplace_back(ri + a, ri + b, -w);
-              Lt.emplace_back(rj + a, rj + b, -w);
+              Lt[s].emplace_back(ri + a, ri + b, -w);
+              Lt[s].emplace_back(rj + a, rj + b, -w);
             }
-            Lt.emplace_back(ri + a, rj + b, w * ti(a, b));
-            Lt.emplace_back(rj + a, ri + b, w * t(a, b));
+            Lt[s].emplace_back(ri + a, rj + b, w * ti(a, b));
+            Lt[s].emplace_back(rj + a, ri + b, w * t(a, b));
           }
       }
-    }
-    Sparse L(N, N), Sm(N, N), M(N, N);
-    L.setFromTriplets(Lt.begin(), Lt.end());
-    Sm.setFromTriplets(St.begin(), St.end());
-    M.setFromTriplets(Mt.begin(), Mt.end());
+    };
+    run_beside(
+        m_set.threads > 1, [&] { side(0); }, [&] { side(1); });
+    m_transport_failures += failures[0] + failures[1];
+    // side 0's entries first, as if the sides were processed in turn
+    auto matrix = [N](std::array<std::vector<Eigen::Triplet<double>>, 2>& t) {
+      t[0].insert(t[0].end(), t[1].begin(), t[1].end());
+      Sparse m(N, N);
+      m.setFromTriplets(t[0].begin(), t[0].end());
+      return m;
+    };
+    const Sparse L = matrix(Lt), Sm = matrix(St), M = matrix(Mt);
     const Sparse SL = Sm * L;
     m_P = Sparse(SL.transpose()) * M * SL;
     std::vector<Eigen::Triplet<double>> Dt;
@@ -722,24 +725,16 @@ private:
 
   // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible)
   double trial(Search& w, const Images& x, double s) const {
-    struct Slot
-    {
-      Build_slots* slots;
-      explicit Slot(Build_slots* b)
-        : slots(b) {
-        if(slots)
-          slots->acquire();
-      }
-      ~Slot() {
-        if(slots)
-          slots->release();
-      }
-    } slot(w.slots);
+    // a slot for the build, and a second one if free (the build then processes the two models
+    // at once where it can: the result is the same)
+    const Slot_holder slot(w.slots, true);
     Images y;
     if(!displace(x, w.d, s, y))
       return std::numeric_limits<double>::infinity();
     ++w.builds;
-    if(w.trial->initialize_from_points(y, m_cit.initialization_options()) != OK)
+    Initialization_options options = m_cit.initialization_options();
+    options.threads = slot.has_second() ? 2 : 1;
+    if(w.trial->initialize_from_points(y, options) != OK)
       return std::numeric_limits<double>::infinity();
     return w.trial->energy();
   }
@@ -828,19 +823,21 @@ private:
   // solves K x = b by conjugate gradients preconditioned with the factorization M of a matrix
   // close to K (K = H + c wL P and M of H + wL P: the condition number of M^-1 K is at most
   // max(c, 1/c)); false if the relative residual does not reach `tolerance`
-  template <class Solver, class Apply>
+  template <class Solve, class Apply>
   static bool preconditioned_cg(const Apply& K,
-                                const Solver& M,
+                                const Solve& M,
                                 const Eigen::VectorXd& b,
                                 Eigen::VectorXd& x,
                                 double tolerance,
                                 int max_iterations) {
-    x = M.solve(b);
+    x = M(b);
     const double bnorm = b.norm();
     if(bnorm == 0)
       return true;
+    if(x.size() != b.size())
+      return false;
     Eigen::VectorXd r = b - K(x);
-    Eigen::VectorXd z = M.solve(r);
+    Eigen::VectorXd z = M(r);
     Eigen::VectorXd p = z;
     double rz = r.dot(z);
     for(int it = 0; it < max_iterations; ++it) {
@@ -853,7 +850,7 @@ private:
       const double alpha = rz / pKp;
       x += alpha * p;
       r -= alpha * Kp;
-      z = M.solve(r);
+      z = M(r);
       const double rz_new = r.dot(z);
       p = z + (rz_new / rz) * p;
       rz = rz_new;
@@ -922,11 +919,18 @@ private:
     Sparse Ti(N, N);
     Ti.setFromTriplets(Tt.begin(), Tt.end());
     const Sparse TiT = Ti.transpose();
-    for(History_entry& h : m_history) {
-      h.gradient = TiT * h.gradient;
-      h.hessian = Sparse(TiT * h.hessian * Ti);
-      h.hessian.makeCompressed();
-    }
+    // the entries are independent: every other one on a second thread when there are several
+    auto move_entries = [&](std::size_t first, std::size_t stride) {
+      for(std::size_t q = first; q < m_history.size(); q += stride) {
+        History_entry& h = m_history[q];
+        h.gradient = TiT * h.gradient;
+        h.hessian = Sparse(TiT * h.hessian * Ti);
+        h.hessian.makeCompressed();
+      }
+    };
+    run_beside(
+        m_set.threads > 1 && m_history.size() > 1, [&] { move_entries(0, 2); },
+        [&] { move_entries(1, 2); });
   }
 
   // one step; on success m_cit holds the new CIT
@@ -940,17 +944,12 @@ private:
     {
       // the overlay (for the edge images of the preconditioner) is built beside the
       // derivatives; both only read the CIT
-      struct Joined_thread
-      {
-        std::thread thread;
-        ~Joined_thread() {
-          if(thread.joinable())
-            thread.join();
-        }
-      } overlay;
-      if(m_set.threads > 1)
-        overlay.thread = std::thread([this] { (void)m_cit.overlay(); });
-      compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
+      run_beside(
+          m_set.threads > 1,
+          [&] {
+            compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
+          },
+          [&] { (void)m_cit.overlay(); });
     }
     m_fixed = D.fixed;
     const Images x = images(m_cit);
@@ -967,82 +966,87 @@ private:
       ls = {-1, 0, 1};
     std::vector<Search> searches(ls.size());
     std::vector<char> usable(ls.size(), 0);
-    // the directions: one factorization of H + wL P per step (l = 0); the other Laplacian
-    // weights by conjugate gradients preconditioned with it. With history, a direction that
-    // is not a descent direction for the current energy clears the history (as the reference).
+    std::vector<std::size_t> others;
+    std::size_t middle = 0;
+    for(std::size_t q = 0; q < ls.size(); ++q)
+      if(ls[q] == 0)
+        middle = q;
+      else
+        others.push_back(q);
+    // the direction of l = 0 from one factorization of K0 = H + wL P per step (the pattern
+    // changes with the intrinsic connectivity at every step, so that only the fill-reducing
+    // ordering is kept). With history, a direction that is not a descent direction for the
+    // current energy clears the history (as the reference).
     t = Clock::now();
+    Eigen::VectorXd gs;
+    Sparse K0;
+    Eigen::SimplicialLDLT<Sparse> fallback;
+    bool factorized = false, use_fallback = false, consistent = false;
+    auto solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+      if(!factorized)
+        return Eigen::VectorXd();
+      Eigen::VectorXd r = use_fallback ? Eigen::VectorXd(fallback.solve(b)) : m_cholesky.solve(b);
+      if(use_fallback && fallback.info() != Eigen::Success)
+        r.resize(0);
+      return r;
+    };
+    // fixed variables do not move; a direction is usable if it descends
+    auto finish = [&](std::size_t q) {
+      Search& w = searches[q];
+      usable[q] = 0;
+      if(w.d.size() != g.size() || !w.d.allFinite())
+        return;
+      for(int k = 0; k < nk; ++k)
+        if(m_fixed[k])
+          w.d[2 * k] = w.d[2 * k + 1] = 0;
+      w.slope = g.dot(w.d);
+      usable[q] = w.slope < 0 && consistent;
+    };
     for(;;) {
-      Eigen::VectorXd gs;
       Sparse Hs;
       smoothed(D, gs, Hs);
+      consistent = g.dot(gs) >= 0;
+      Search& w = searches[middle];
       if(first_order) {
-        searches[0].d = -gs;
+        w.d = -gs;
       } else {
-        const Sparse K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
-        // the directions of every l from one factorization of K0 (the pattern changes with the
-        // intrinsic connectivity at every step, so that there is no symbolic analysis to keep)
-        auto directions = [&](const auto& solver) {
-          for(std::size_t q = 0; q < ls.size(); ++q) {
-            Search& w = searches[q];
-            w.d.resize(0);
-            if(ls[q] == 0) {
-              w.d = solver.solve(-gs);
-              if(solver.info() != Eigen::Success)
-                w.d.resize(0);
-              continue;
-            }
-            const double c = wL * (std::pow(m_set.laplacian_weight_factor, ls[q]) - 1);
-            auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-              return K0 * v + c * (m_P * v);
-            };
-            if(!preconditioned_cg(K, solver, Eigen::VectorXd(-gs), w.d, 1e-12, 200)) {
-              // far from l = 0 (should not happen): factorize this matrix too
-              Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c * m_P));
-              w.d = own.solve(-gs);
-              if(own.info() != Eigen::Success)
-                w.d.resize(0);
-            }
-          }
-        };
-        bool factorized = false;
-#ifdef CGAL_CIT_USE_CHOLMOD
-        {
-          Eigen::CholmodSupernodalLLT<Sparse> cholmod;
-          cholmod.compute(K0);
-          if(cholmod.info() == Eigen::Success) {
-            directions(cholmod);
-            factorized = true;
-          }
-        }
-#endif
+        K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
+        factorized = m_cholesky.factorize(K0);
+        use_fallback = false;
         if(!factorized) {
-          Eigen::SimplicialLDLT<Sparse> simplicial(K0);
-          if(simplicial.info() == Eigen::Success)
-            directions(simplicial);
-          else
-            for(Search& w : searches)
-              w.d.resize(0);
+          fallback.compute(K0);
+          factorized = use_fallback = fallback.info() == Eigen::Success;
         }
+        w.d = solve(-gs);
       }
-      bool descent = true;
-      const bool consistent = g.dot(gs) >= 0;
-      for(std::size_t q = 0; q < ls.size(); ++q) {
-        Search& w = searches[q];
-        usable[q] = 0;
-        if(w.d.size() != g.size() || !w.d.allFinite())
-          continue;
-        for(int k = 0; k < nk; ++k)
-          if(m_fixed[k])
-            w.d[2 * k] = w.d[2 * k + 1] = 0;
-        w.slope = g.dot(w.d);
-        usable[q] = w.slope < 0 && consistent;
-        descent = descent && usable[q];
-      }
-      if(descent || m_history.empty())
+      finish(middle);
+      if(usable[middle] || m_history.empty())
         break;
       m_history.clear();
       ++m_history_resets;
     }
+    // the other Laplacian weights by conjugate gradients preconditioned with the
+    // factorization (K = K0 + c P is close to K0)
+    auto other_directions = [&]() {
+      for(std::size_t q : others) {
+        Search& w = searches[q];
+        w.d.resize(0);
+        if(factorized) {
+          const double c = wL * (std::pow(m_set.laplacian_weight_factor, ls[q]) - 1);
+          auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+            return K0 * v + c * (m_P * v);
+          };
+          if(!preconditioned_cg(K, solve, Eigen::VectorXd(-gs), w.d, 1e-12, 200)) {
+            // far from l = 0 (should not happen): factorize this matrix too
+            Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c * m_P));
+            w.d = own.solve(-gs);
+            if(own.info() != Eigen::Success)
+              w.d.resize(0);
+          }
+        }
+        finish(q);
+      }
+    };
     m_stage_seconds[1] += seconds_since(t);
     // the maximum step is carried between steps as the largest displacement of an image
     // (s d_max, on the surfaces scaled to area 1), so that it does not depend on the scale of
@@ -1060,23 +1064,77 @@ private:
       w.kept.reset(new Cit(m_cit));
       line_search(w, x, E0);
     };
-    // with several threads every search runs in its own thread and the CIT builds share
-    // `threads` slots: when one search ends, the others use its slot (each search is
-    // sequential and the best is chosen after all of them, so the result does not depend on
-    // the number of threads)
-    if(m_set.threads > 1 && ls.size() > 1) {
-      Build_slots slots(m_set.threads);
+    // the other Laplacian weights at the step of the current one: their directions differ
+    // little (the energies at a common step agree to about 1e-6), so that one build each tells
+    // which weight is best
+    auto run_at_step = [&](std::size_t q, const Search& reference) {
+      Search& w = searches[q];
+      if(!usable[q])
+        return;
+      w.trial.reset(new Cit(m_cit));
+      w.kept.reset(new Cit(m_cit));
+      const double m = max_tangent_length(w.d);
+      const double s = reference.s;
+      const double E = trial(w, x, s);
+      if(std::isfinite(E) && E < E0 + m_set.armijo * s * w.slope) {
+        keep(w);
+        w.s = s;
+        w.E = E;
+        w.ok = true;
+        // the same largest displacement as the reference search
+        w.smax = m > 0 ? reference.smax * max_tangent_length(reference.d) / m : reference.smax;
+      }
+    };
+    // with several threads the searches (or the builds at a common step) run in their own
+    // threads and the CIT builds share `threads` slots: when one search ends, the others use
+    // its slot, and a build with a second free slot processes the two models at once (each
+    // search is sequential and the best is chosen after all of them, so the result does not
+    // depend on the number of threads)
+    Build_slots slots(m_set.threads);
+    if(m_set.threads > 1)
       for(Search& w : searches)
         w.slots = &slots;
-      std::vector<std::thread> pool;
-      for(std::size_t q = 1; q < ls.size(); ++q)
-        pool.emplace_back(run_search, q);
-      run_search(0);
-      for(std::thread& th : pool)
-        th.join();
-    } else {
+    // runs run(q) for every q of `which`, in parallel with several threads
+    auto run_all = [&](const std::vector<std::size_t>& which, const auto& run) {
+      std::function<void(std::size_t)> from = [&](std::size_t k) {
+        if(k + 1 == which.size())
+          run(which[k]);
+        else if(k < which.size())
+          run_beside(
+              m_set.threads > 1, [&] { run(which[k]); }, [&] { from(k + 1); });
+      };
+      from(0);
+    };
+    // a worn ordering (the factorization costs noticeably more than with a fresh one) is
+    // replaced for the next steps, while the line search runs
+    auto refresh_ordering = [&]() {
+      if(first_order || !factorized || use_fallback || !m_cholesky.ordering_is_worn())
+        return;
+      Sparse_cholesky_with_kept_ordering::Ordering o = m_cholesky.compute_ordering();
+      if(!o.permutation.empty())
+        m_cholesky.set_ordering(std::move(o.permutation), o.flops);
+    };
+    if(m_set.search_every_laplacian_weight || others.empty()) {
+      other_directions();
+      refresh_ordering();
+      std::vector<std::size_t> all(ls.size());
       for(std::size_t q = 0; q < ls.size(); ++q)
-        run_search(q);
+        all[q] = q;
+      run_all(all, run_search);
+    } else {
+      // the other directions are solved (and a worn ordering replaced) while the l = 0 search
+      // runs, on a slot of their own
+      run_beside(
+          m_set.threads > 1, [&] { run_search(middle); },
+          [&] {
+            const Slot_holder slot(m_set.threads > 1 ? &slots : nullptr, false);
+            other_directions();
+            refresh_ordering();
+          });
+      if(searches[middle].ok)
+        run_all(others, [&](std::size_t q) { run_at_step(q, searches[middle]); });
+      else // no step along the current weight's direction: full searches for the others
+        run_all(others, run_search);
     }
     m_stage_seconds[2] += seconds_since(t);
     int best = -1;
@@ -1120,6 +1178,7 @@ private:
   std::vector<char> m_fixed;
   std::vector<Eigen::Matrix2d> m_S, m_S_unscaled; // per input vertex (A then B)
   Sparse m_P;
+  Sparse_cholesky_with_kept_ordering m_cholesky; // of H + wL P; its ordering is state
   double m_smax = -1;
   int m_builds = 0;
   int m_transport_failures = 0;

@@ -1,0 +1,206 @@
+// Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_SPARSE_CHOLESKY_H
+#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_SPARSE_CHOLESKY_H
+
+// A sparse Cholesky factorization for a sequence of matrices whose patterns drift slowly (the
+// optimizer's systems, one per step: the pattern follows the intrinsic connectivity). The
+// fill-reducing ordering is the expensive part of the analysis (a nested dissection takes
+// about half as long as the numeric factorization at 10k unknowns), so it is kept from one
+// matrix to the next while the factorization it gives costs at most `max_flop_growth` times
+// the flops it cost on the matrix it was computed for; then a new ordering is computed (the
+// better of AMD and nested dissection). The ordering is part of the optimizer's state (a
+// resumed run must factorize in the same order to give the same steps), hence its accessors.
+//
+// With SuiteSparse (CGAL_CIT_USE_CHOLMOD) this is CHOLMOD's supernodal LL^T; without it,
+// Eigen's SimplicialLDLT with its own AMD ordering at every matrix (no ordering is kept).
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#ifdef CGAL_CIT_USE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <vector>
+
+namespace CGAL {
+namespace Compatible_intrinsic_triangulations {
+namespace internal {
+
+class Sparse_cholesky_with_kept_ordering
+{
+public:
+  typedef Eigen::SparseMatrix<double> Sparse;
+
+  /// a kept ordering is replaced before the factorization when the flops of a factorization
+  /// with it would exceed this factor times the flops it gave on the matrix it was computed for
+  double max_flop_growth = 1.6;
+  /// a kept ordering is worn when the flops exceed this factor times its own: then a new one
+  /// is worth computing beside other work (`compute_ordering()`, `set_ordering()`)
+  double refresh_flop_growth = 1.15;
+
+  /// a fill-reducing ordering and the flops of the factorization it gives
+  struct Ordering
+  {
+    std::vector<int> permutation;
+    double flops = 0;
+  };
+
+  Sparse_cholesky_with_kept_ordering() {
+#ifdef CGAL_CIT_USE_CHOLMOD
+    cholmod_start(&m_common);
+    m_common.supernodal = CHOLMOD_SUPERNODAL;
+    m_common.final_asis = 1;
+#endif
+  }
+  ~Sparse_cholesky_with_kept_ordering() {
+#ifdef CGAL_CIT_USE_CHOLMOD
+    free_factor();
+    cholmod_finish(&m_common);
+#endif
+  }
+  Sparse_cholesky_with_kept_ordering(const Sparse_cholesky_with_kept_ordering&) = delete;
+  Sparse_cholesky_with_kept_ordering& operator=(const Sparse_cholesky_with_kept_ordering&) = delete;
+
+  /// factorizes the symmetric positive definite `K` (both triangles stored, the lower one read);
+  /// false on failure (not positive definite, out of memory)
+  bool factorize(const Sparse& K) {
+    m_ok = false;
+#ifdef CGAL_CIT_USE_CHOLMOD
+    free_factor();
+    m_lower = K.triangularView<Eigen::Lower>();
+    m_lower.makeCompressed();
+    cholmod_sparse A = Eigen::viewAsCholmod(m_lower);
+    A.stype = -1;
+    const int n = int(K.rows());
+    if(int(m_ordering.size()) == n) {
+      m_common.nmethods = 1;
+      m_common.method[0].ordering = CHOLMOD_GIVEN;
+      m_factor = cholmod_analyze_p(&A, m_ordering.data(), nullptr, 0, &m_common);
+      if(m_factor && !(m_common.fl <= max_flop_growth * m_ordering_flops))
+        free_factor();
+      else if(m_factor)
+        ++m_kept;
+    }
+    if(!m_factor) {
+      m_common.nmethods = 1;
+      m_common.method[0].ordering = CHOLMOD_METIS;
+      m_factor = cholmod_analyze(&A, &m_common);
+      if(!m_factor) { // CHOLMOD without METIS
+        m_common.method[0].ordering = CHOLMOD_AMD;
+        m_factor = cholmod_analyze(&A, &m_common);
+      }
+      if(!m_factor)
+        return false;
+      const int* perm = static_cast<const int*>(m_factor->Perm);
+      m_ordering.assign(perm, perm + n);
+      m_ordering_flops = m_common.fl;
+      ++m_computed;
+    }
+    m_last_flops = m_common.fl;
+    cholmod_factorize(&A, m_factor, &m_common);
+    m_ok = m_common.status == CHOLMOD_OK && m_factor->minor == m_factor->n;
+#else
+    m_simplicial.compute(K);
+    m_ok = m_simplicial.info() == Eigen::Success;
+    ++m_computed;
+#endif
+    return m_ok;
+  }
+
+  /// `Eigen::Success` after a successful factorization
+  Eigen::ComputationInfo info() const { return m_ok ? Eigen::Success : Eigen::NumericalIssue; }
+
+  /// the solution of K x = b for the last factorized K
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+    Eigen::VectorXd x;
+    if(!m_ok)
+      return x;
+#ifdef CGAL_CIT_USE_CHOLMOD
+    Eigen::VectorXd rhs = b;
+    cholmod_dense B = Eigen::viewAsCholmod(rhs);
+    cholmod_dense* X = cholmod_solve(CHOLMOD_A, m_factor, &B, &m_common);
+    if(!X)
+      return x;
+    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(X->x), b.size());
+    cholmod_free_dense(&X, &m_common);
+#else
+    x = m_simplicial.solve(b);
+#endif
+    return x;
+  }
+
+  /// whether the last factorization succeeded with a worn kept ordering
+  bool ordering_is_worn() const {
+    return m_ok && !m_ordering.empty() && m_last_flops > refresh_flop_growth * m_ordering_flops;
+  }
+
+  /// a new ordering for the pattern of the last factorized matrix (nested dissection); reads
+  /// only that pattern, so that it may run beside `solve()`. Empty without CHOLMOD.
+  Ordering compute_ordering() const {
+    Ordering o;
+#ifdef CGAL_CIT_USE_CHOLMOD
+    if(!m_ok)
+      return o;
+    cholmod_common common;
+    cholmod_start(&common);
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_METIS;
+    cholmod_sparse A = Eigen::viewAsCholmod(m_lower);
+    A.stype = -1;
+    cholmod_factor* L = cholmod_analyze(&A, &common);
+    if(L) {
+      const int* perm = static_cast<const int*>(L->Perm);
+      o.permutation.assign(perm, perm + m_lower.rows());
+      o.flops = common.fl;
+      cholmod_free_factor(&L, &common);
+    }
+    cholmod_finish(&common);
+#endif
+    return o;
+  }
+
+  /// the kept ordering (empty if none: before the first factorization, or without CHOLMOD)
+  const std::vector<int>& ordering() const { return m_ordering; }
+  /// the flops of the factorization for which the kept ordering was computed
+  double ordering_flops() const { return m_ordering_flops; }
+  /// replaces the kept ordering (from a checkpoint); ignored without CHOLMOD
+  void set_ordering(std::vector<int> ordering, double flops) {
+#ifdef CGAL_CIT_USE_CHOLMOD
+    m_ordering = std::move(ordering);
+    m_ordering_flops = flops;
+#else
+    (void)ordering;
+    (void)flops;
+#endif
+  }
+  /// factorizations with a newly computed ordering, and with a kept one
+  int orderings_computed() const { return m_computed; }
+  int orderings_kept() const { return m_kept; }
+
+private:
+#ifdef CGAL_CIT_USE_CHOLMOD
+  void free_factor() {
+    if(m_factor)
+      cholmod_free_factor(&m_factor, &m_common);
+    m_factor = nullptr;
+  }
+  mutable cholmod_common m_common;
+  cholmod_factor* m_factor = nullptr;
+  Sparse m_lower;
+#else
+  Eigen::SimplicialLDLT<Sparse> m_simplicial;
+#endif
+  std::vector<int> m_ordering;
+  double m_ordering_flops = 0, m_last_flops = 0;
+  bool m_ok = false;
+  int m_computed = 0, m_kept = 0;
+};
+
+} // namespace internal
+} // namespace Compatible_intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_SPARSE_CHOLESKY_H
