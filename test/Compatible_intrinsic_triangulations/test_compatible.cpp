@@ -116,6 +116,47 @@ TEST_CASE("CITs of generated pairs", "[compatible]") {
   }
 }
 
+TEST_CASE("two threads build the same CIT", "[compatible]") {
+  // Initialization_options::threads inserts the images into both models and flips them at once
+  CIT::Demo_pair_options o;
+  o.target_faces = 1500;
+  Mesh a, b;
+  auto ai = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+  auto bi = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+  CIT::make_demo_pair_genus1(a, b, ai, bi, o);
+  Cit one(a, b), two(a, b);
+  CIT::Initialization_options options;
+  REQUIRE(one.initialize(ai, bi, options) == CIT::OK);
+  options.threads = 2;
+  REQUIRE(two.initialize(ai, bi, options) == CIT::OK);
+  CHECK(one.energy() == two.energy());
+  const CIT::Initialization_statistics& s1 = one.statistics();
+  const CIT::Initialization_statistics& s2 = two.statistics();
+  CHECK(s1.insertions == s2.insertions);
+  CHECK(s1.delaunay_flips == s2.delaunay_flips);
+  CHECK(s1.min_angle_flips == s2.min_angle_flips);
+  for(int side = 0; side < 2; ++side) {
+    const auto& t1 = one.core().tri[side].intrinsic();
+    const auto& t2 = two.core().tri[side].intrinsic();
+    REQUIRE(t1.halfedges_capacity() == t2.halfedges_capacity());
+    for(int h = 0; h < t1.halfedges_capacity(); ++h) {
+      REQUIRE(t1.target(h) == t2.target(h));
+      REQUIRE(t1.length(h) == t2.length(h));
+    }
+  }
+  // a failing side reports the same error either way
+  auto bad = bi;
+  const auto v0 = *b.vertices().begin(), v1 = *std::next(b.vertices().begin());
+  put(bad, v1, get(bad, v0));
+  options.threads = 1;
+  const CIT::Error_code e1 = one.initialize(ai, bad, options);
+  const std::string m1 = one.message();
+  options.threads = 2;
+  CHECK(two.initialize(ai, bad, options) == e1);
+  CHECK(two.message() == m1);
+  CHECK(e1 != CIT::OK);
+}
+
 TEST_CASE("the energy of the identity map is 4", "[compatible]") {
   Mesh a, b;
   CIT::make_sliver_mesh(a, 120, 3);

@@ -6,9 +6,11 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <random>
 
 using namespace cit_test;
@@ -280,7 +282,11 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
 }
 
 TEST_CASE("optimizer steps do not depend on the number of threads", "[optimization]") {
-  // the three line searches of a step run in their own threads and share the build slots
+  // the line searches of a step (or the builds at the step of l = 0) run in their own threads
+  // and share the build slots, a build with a free second slot processes both models at once,
+  // the other directions are solved beside the l = 0 search
+  const bool every = GENERATE(false, true);
+  INFO("search_every_laplacian_weight " << every);
   std::vector<CIT::Optimization_step> rows[3];
   const int threads[3] = {1, 2, 3};
   for(int k = 0; k < 3; ++k) {
@@ -291,8 +297,10 @@ TEST_CASE("optimizer steps do not depend on the number of threads", "[optimizati
     CIT::Optimization_settings s;
     s.max_steps = 6;
     s.threads = threads[k];
+    s.search_every_laplacian_weight = every;
     const CIT::Optimization_report r = run_optimizer(cit, s, p);
     REQUIRE(r.steps > 0);
+    REQUIRE(r.rows.back().energy < r.rows.front().energy);
     rows[k] = r.rows;
   }
   for(int k = 1; k < 3; ++k) {
@@ -305,6 +313,71 @@ TEST_CASE("optimizer steps do not depend on the number of threads", "[optimizati
       CHECK(rows[k][i].first_order == rows[0][i].first_order);
     }
   }
+}
+
+TEST_CASE("sparse Cholesky with a kept ordering", "[optimization]") {
+  typedef Eigen::SparseMatrix<double> Sparse;
+  // a grid Laplacian plus a diagonal: symmetric positive definite, 2D fill like the optimizer's
+  auto grid = [](int n, double diagonal, double coupling) {
+    std::vector<Eigen::Triplet<double>> t;
+    auto id = [n](int i, int j) { return i * n + j; };
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j) {
+        t.emplace_back(id(i, j), id(i, j), 4 * coupling + diagonal);
+        if(i + 1 < n) {
+          t.emplace_back(id(i, j), id(i + 1, j), -coupling);
+          t.emplace_back(id(i + 1, j), id(i, j), -coupling);
+        }
+        if(j + 1 < n) {
+          t.emplace_back(id(i, j), id(i, j + 1), -coupling);
+          t.emplace_back(id(i, j + 1), id(i, j), -coupling);
+        }
+      }
+    Sparse K(n * n, n * n);
+    K.setFromTriplets(t.begin(), t.end());
+    return K;
+  };
+  const Sparse K1 = grid(40, 0.1, 1.0), K2 = grid(40, 0.3, 2.0);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(K1.rows(), -1, 2);
+  CIT::internal::Sparse_cholesky_with_kept_ordering chol;
+  for(const Sparse* K : {&K1, &K2}) {
+    REQUIRE(chol.factorize(*K));
+    REQUIRE(chol.info() == Eigen::Success);
+    const Eigen::VectorXd x = chol.solve(b);
+    REQUIRE(x.size() == b.size());
+    CHECK((*K * x - b).norm() <= 1e-12 * b.norm());
+    Eigen::SimplicialLDLT<Sparse> reference(*K);
+    CHECK((x - reference.solve(b)).norm() <= 1e-10 * x.norm());
+  }
+  const Sparse not_definite = -K1;
+  CHECK(!chol.factorize(not_definite));
+  CHECK(chol.info() != Eigen::Success);
+  CHECK(chol.solve(b).size() == 0);
+#ifdef CGAL_CIT_USE_CHOLMOD
+  // the same pattern: the ordering of the first matrix is kept for the second
+  CHECK(chol.orderings_computed() == 1);
+  CHECK(chol.orderings_kept() == 2);
+  const std::vector<int> kept = chol.ordering();
+  REQUIRE(kept.size() == std::size_t(K1.rows()));
+  std::vector<int> sorted = kept;
+  std::sort(sorted.begin(), sorted.end());
+  for(int i = 0; i < int(sorted.size()); ++i)
+    REQUIRE(sorted[i] == i);
+  REQUIRE(chol.factorize(K1));
+  CHECK(!chol.ordering_is_worn());
+  const CIT::internal::Sparse_cholesky_with_kept_ordering::Ordering fresh = chol.compute_ordering();
+  CHECK(fresh.permutation.size() == kept.size());
+  CHECK(fresh.flops > 0);
+  // an ordering set from outside (a checkpoint) is used: the identity costs more flops than
+  // nested dissection, beyond the growth limit, so that a new one is computed
+  std::vector<int> identity(kept.size());
+  for(int i = 0; i < int(identity.size()); ++i)
+    identity[i] = i;
+  chol.set_ordering(identity, 1.0);
+  REQUIRE(chol.factorize(K1));
+  CHECK(chol.orderings_computed() == 2);
+  CHECK((K1 * chol.solve(b) - b).norm() <= 1e-12 * b.norm());
+#endif
 }
 
 TEST_CASE("ten optimizer steps on the vase lower the energy", "[optimization][data]") {

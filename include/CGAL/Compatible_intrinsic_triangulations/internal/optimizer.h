@@ -1060,8 +1060,6 @@ private:
         return;
       const double m = max_tangent_length(w.d);
       w.smax = m > 0 ? m_smax / m : 1;
-      w.trial.reset(new Cit(m_cit));
-      w.kept.reset(new Cit(m_cit));
       line_search(w, x, E0);
     };
     // the other Laplacian weights at the step of the current one: their directions differ
@@ -1071,8 +1069,6 @@ private:
       Search& w = searches[q];
       if(!usable[q])
         return;
-      w.trial.reset(new Cit(m_cit));
-      w.kept.reset(new Cit(m_cit));
       const double m = max_tangent_length(w.d);
       const double s = reference.s;
       const double E = trial(w, x, s);
@@ -1085,6 +1081,28 @@ private:
         w.smax = m > 0 ? reference.smax * max_tangent_length(reference.d) / m : reference.smax;
       }
     };
+    // the CIT objects of the trials, kept from one step to the next (every build starts
+    // afresh from the input meshes, so that only the inputs they share with m_cit matter)
+    for(Search& w : searches)
+      for(std::unique_ptr<Cit>* p : {&w.trial, &w.kept}) {
+        if(m_spare_cits.empty()) {
+          p->reset(new Cit(m_cit));
+        } else {
+          *p = std::move(m_spare_cits.back());
+          m_spare_cits.pop_back();
+        }
+      }
+    struct Return_cits
+    {
+      std::vector<Search>& searches;
+      std::vector<std::unique_ptr<Cit>>& spare;
+      ~Return_cits() {
+        for(Search& w : searches)
+          for(std::unique_ptr<Cit>* p : {&w.trial, &w.kept})
+            if(*p)
+              spare.push_back(std::move(*p));
+      }
+    } return_cits{searches, m_spare_cits};
     // with several threads the searches (or the builds at a common step) run in their own
     // threads and the CIT builds share `threads` slots: when one search ends, the others use
     // its slot, and a build with a second free slot processes the two models at once (each
@@ -1178,7 +1196,8 @@ private:
   std::vector<char> m_fixed;
   std::vector<Eigen::Matrix2d> m_S, m_S_unscaled; // per input vertex (A then B)
   Sparse m_P;
-  Sparse_cholesky_with_kept_ordering m_cholesky; // of H + wL P; its ordering is state
+  Sparse_cholesky_with_kept_ordering m_cholesky;  // of H + wL P; its ordering is state
+  std::vector<std::unique_ptr<Cit>> m_spare_cits; // for the trials of the next step
   double m_smax = -1;
   int m_builds = 0;
   int m_transport_failures = 0;

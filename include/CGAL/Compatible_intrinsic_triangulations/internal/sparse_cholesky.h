@@ -103,7 +103,8 @@ public:
     m_ok = m_common.status == CHOLMOD_OK && m_factor->minor == m_factor->n;
 #else
     m_simplicial.compute(K);
-    m_ok = m_simplicial.info() == Eigen::Success;
+    // LDL^T also factorizes indefinite matrices: positive definite means a positive D
+    m_ok = m_simplicial.info() == Eigen::Success && (m_simplicial.vectorD().array() > 0).all();
     ++m_computed;
 #endif
     return m_ok;
