@@ -457,8 +457,9 @@ options:
   --laplacian-weight W  initial weight of the Laplacian preconditioner (default 1 on the
                       surfaces scaled to area 1; the reference implementation uses 1e9, which
                       makes the first hundred steps nearly pure Laplacian smoothing)
-  --threads N         threads of the optimizer (the line searches of a second-order step run
-                      in parallel; results do not depend on N). Default: the hardware threads
+  --threads N         threads of the CIT build and the optimizer (the two models are
+                      processed at once where they can, the line-search builds run in
+                      parallel; results do not depend on N). Default: the hardware threads
   --checkpoint FILE   save the whole optimizer state to FILE every K accepted steps and at the
                       end (temporary file + rename: FILE is never left half written)
   --checkpoint-every K  steps between checkpoints (default 1)
@@ -1530,6 +1531,8 @@ Run_result run_pair(const Pair_inputs& in,
   // ---- build the CIT
   CIT::Initialization_options init;
   init.fix_anchors = fix_anchors;
+  // both models' insertions and Delaunay flips at once (the same CIT)
+  init.threads = opt.threads == 1 || std::thread::hardware_concurrency() < 2 ? 1 : 2;
   t = Clock::now();
   const CIT::Error_code ec = cit.initialize(a_to_b, b_to_a, init);
   const double seconds_build = seconds_since(t);
