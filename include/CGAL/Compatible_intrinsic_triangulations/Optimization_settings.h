@@ -70,8 +70,11 @@ struct Optimization_settings
   int history_size = 5;
   /// the largest number of CITs built in one line search before it gives up
   int max_line_search_trials = 200;
-  /// the number of threads: the line searches of one second-order step (one per Laplacian
-  /// weight) run in parallel; the results do not depend on this number
+  /// the number of threads: the per-face derivatives, the overlay and the two sides of the
+  /// preconditioner, the CIT builds of the line searches (which share this many slots; a
+  /// build with a second free slot processes both models at once) and the directions of the
+  /// other Laplacian weights beside the l = 0 search run in parallel; the results do not
+  /// depend on this number
   int threads = 1;
   /// if not empty, the whole optimizer state is saved to this file every
   /// `checkpoint_interval` accepted steps and when the optimization stops (written to a
