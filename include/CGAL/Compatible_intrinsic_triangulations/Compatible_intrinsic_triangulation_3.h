@@ -10,10 +10,10 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/parallel.h>
 
 #include <array>
 #include <chrono>
-#include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -21,7 +21,6 @@
 #include <ostream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -227,28 +226,8 @@ public:
       flips[from] = c.delaunay(1 - from);
       delaunay_seconds[from] = c.seconds_since(t0);
     };
-    if(options.threads > 1) {
-      std::exception_ptr failure;
-      std::thread helper([&] {
-        try {
-          insert_and_flip(1);
-        } catch(...) {
-          failure = std::current_exception();
-        }
-      });
-      try {
-        insert_and_flip(0);
-      } catch(...) {
-        helper.join();
-        throw;
-      }
-      helper.join();
-      if(failure)
-        std::rethrow_exception(failure);
-    } else {
-      insert_and_flip(0);
-      insert_and_flip(1);
-    }
+    internal::run_beside(
+        options.threads > 1, [&] { insert_and_flip(0); }, [&] { insert_and_flip(1); });
     for(int s = 0; s < 2; ++s)
       if(side_error[s] != OK) {
         m_message = side_message[s];

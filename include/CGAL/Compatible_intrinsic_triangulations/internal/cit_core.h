@@ -401,11 +401,6 @@ public:
     return OK;
   }
 
-  /// restricted intrinsic Delaunay flipping on both models
-  void delaunay() {
-    for(int s = 0; s < 2; ++s)
-      stats.delaunay_flips += delaunay(s);
-  }
   /// restricted intrinsic Delaunay flipping of one model (touches only its data); the flips
   int delaunay(int side) {
     return tri[side].flip_to_delaunay([&](int e) { return flippable(side, e); });
@@ -812,17 +807,12 @@ public:
     for(int f : P.faces)
       if(!t.face_alive(f))
         return false;
-    for(const std::vector<int>* v : {&P.vertices, &P.interior_vertices, &P.boundary_vertices})
-      for(int x : *v)
-        if(!t.vertex_alive(x))
-          return false;
-    for(const std::vector<int>* v : {&P.interior_edges, &P.boundary_edges})
+    for(int v : P.vertices) // the interior and boundary vertices
+      if(!t.vertex_alive(v))
+        return false;
+    for(const std::vector<int>* v : {&P.interior_edges, &P.boundary_edges}) // loops: boundary
       for(int e : *v)
         if(!t.edge_alive(e))
-          return false;
-    for(const std::vector<int>& loop : P.loops)
-      for(int h : loop)
-        if(!t.edge_alive(h >> 1))
           return false;
     return true;
   }

@@ -738,6 +738,10 @@ private:
       return std::numeric_limits<double>::infinity();
     return w.trial->energy();
   }
+  // the Armijo condition for energy E at step s along w.d from energy E0 (false if infeasible)
+  bool armijo(const Search& w, double E0, double s, double E) const {
+    return std::isfinite(E) && E < E0 + m_set.armijo * s * w.slope;
+  }
   // keeps the last trial (swaps the two objects)
   static void keep(Search& w) { std::swap(w.trial, w.kept); }
 
@@ -761,9 +765,6 @@ private:
   void line_search(Search& w, const Images& x, double E0) const {
     const double factor = m_set.max_step_factor;
     const double dnorm = w.d.norm();
-    auto armijo = [&](double step, double energy) {
-      return std::isfinite(energy) && energy < E0 + m_set.armijo * step * w.slope;
-    };
     double s = w.smax;
     double E = trial(w, x, s);
     int budget = m_set.max_line_search_trials;
@@ -794,7 +795,7 @@ private:
     // backtracking; the first candidate is the largest feasible step, already built (kept)
     double prev_E = std::numeric_limits<double>::quiet_NaN();
     for(; budget > 0; --budget) {
-      if(armijo(s, E)) {
+      if(armijo(w, E0, s, E)) {
         w.s = s;
         w.E = E;
         w.ok = true;
@@ -1013,7 +1014,8 @@ private:
         K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
         factorized = m_cholesky.factorize(K0);
         use_fallback = false;
-        if(!factorized) {
+        if(!factorized && Sparse_cholesky_with_kept_ordering::is_cholmod) {
+          // Eigen's LDL^T where CHOLMOD's LL^T fails (without CHOLMOD it was that already)
           fallback.compute(K0);
           factorized = use_fallback = fallback.info() == Eigen::Success;
         }
@@ -1072,7 +1074,7 @@ private:
       const double m = max_tangent_length(w.d);
       const double s = reference.s;
       const double E = trial(w, x, s);
-      if(std::isfinite(E) && E < E0 + m_set.armijo * s * w.slope) {
+      if(armijo(w, E0, s, E)) {
         keep(w);
         w.s = s;
         w.E = E;

@@ -47,11 +47,16 @@ public:
     double flops = 0;
   };
 
+#ifdef CGAL_CIT_USE_CHOLMOD
+  /// whether the factorization is CHOLMOD's (else Eigen's simplicial LDL^T)
+  static constexpr bool is_cholmod = true;
+#else
+  static constexpr bool is_cholmod = false;
+#endif
+
   Sparse_cholesky_with_kept_ordering() {
 #ifdef CGAL_CIT_USE_CHOLMOD
-    cholmod_start(&m_common);
-    m_common.supernodal = CHOLMOD_SUPERNODAL;
-    m_common.final_asis = 1;
+    start(m_common);
 #endif
   }
   ~Sparse_cholesky_with_kept_ordering() {
@@ -145,8 +150,7 @@ public:
     if(!m_ok)
       return o;
     cholmod_common common;
-    cholmod_start(&common);
-    common.supernodal = CHOLMOD_SUPERNODAL;
+    start(common);
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_METIS;
     cholmod_sparse A = Eigen::viewAsCholmod(m_lower);
@@ -183,6 +187,11 @@ public:
 
 private:
 #ifdef CGAL_CIT_USE_CHOLMOD
+  static void start(cholmod_common& common) {
+    cholmod_start(&common);
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    common.final_asis = 1;
+  }
   void free_factor() {
     if(m_factor)
       cholmod_free_factor(&m_factor, &m_common);
