@@ -12,6 +12,8 @@
 #include "render_png.h"
 #endif
 
+#include "cit_with_cone_retries.h"
+
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
@@ -1386,26 +1388,12 @@ Run_result run_pair(const Pair_inputs& in,
     std::size_t cone_retries = 0;
     double retry_seconds = 0;
     if(r.ok && r.cones_chosen_automatically) {
-      const std::vector<std::vector<std::size_t>> ranked = r.cone_subsets_by_preference;
-      const std::size_t trials = r.cone_trials;
       const auto t_retry = Clock::now();
-      for(std::size_t k = 1;; ++k) {
-        Cit probe(a, b);
-        CIT::Initialization_options probe_options;
-        probe_options.fix_anchors = true;
-        if(probe.initialize(init_ab, init_ba, probe_options) == CIT::OK || k >= ranked.size())
-          break;
-        oo.cones = ranked[k];
-        CIT::Orbifold_initialization_result next = CIT::compute_orbifold_initial_images(
-            a, b, la.indices, lb.indices, init_ab, init_ba, oo);
-        ++cone_retries;
-        if(!next.ok)
-          break;
-        r = next;
-        r.cones_chosen_automatically = true;
-        r.cone_trials = trials;
-        r.cone_subsets_by_preference = ranked;
-      }
+      Cit probe(a, b);
+      CIT::Initialization_options probe_options;
+      probe_options.fix_anchors = true;
+      cit_examples::build_cit_trying_cone_subsets(probe, a, b, la.indices, lb.indices, init_ab,
+                                                  init_ba, oo, probe_options, r, cone_retries);
       retry_seconds = seconds_since(t_retry);
     }
     Json& ij = report["initialization"];

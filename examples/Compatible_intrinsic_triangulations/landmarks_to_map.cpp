@@ -13,6 +13,7 @@
 // 3. gives B a spherical texture atlas and carries it onto A through the overlay:
 //    OUT/B_on_A.obj + B_on_A.mtl + checker.png, and OUT/B_checker_on_A.png (left B, right A).
 
+#include "cit_with_cone_retries.h"
 #include "texture_on_overlay.h" // first: it compiles the stb implementations (render_png.h)
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
@@ -76,15 +77,9 @@ int main(int argc, char** argv) {
   Cit cit(a, b);
   CIT::Initialization_options init;
   init.fix_anchors = true;
-  CIT::Error_code ec = cit.initialize(a_to_b, b_to_a, init);
-  const std::vector<std::vector<std::size_t>> ranked = r.cone_subsets_by_preference;
-  for(std::size_t k = 1; ec != CIT::OK && k < ranked.size(); ++k) {
-    options.cones = ranked[k];
-    r = CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, a_to_b, b_to_a, options);
-    if(!r)
-      break;
-    ec = cit.initialize(a_to_b, b_to_a, init);
-  }
+  std::size_t retries = 0;
+  const CIT::Error_code ec = cit_examples::build_cit_trying_cone_subsets(
+      cit, a, b, la.indices, lb.indices, a_to_b, b_to_a, options, init, r, retries);
   std::cout << "cones (landmark positions):";
   for(std::size_t c : r.cones)
     std::cout << ' ' << c;
