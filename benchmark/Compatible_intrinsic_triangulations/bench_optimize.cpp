@@ -12,6 +12,8 @@
 //     reference uses 1e9)
 //   --history N: steps in the temporal smoothing (default 5; 0: none)
 //   --threshold E: energy decrease below which a step counts as unsuccessful (default 1e-5)
+//   --energy-flips M: Optimization_settings::final_energy_flip_margin (default 1e-9; negative:
+//     the paper's connectivity until the end)
 
 #include "bench_common.h"
 
@@ -29,6 +31,7 @@ int threads = 1;
 double initial_laplacian_weight = 1;
 int history_size = 5;
 double energy_threshold = 1e-5;
+double energy_flip_margin = CIT::Optimization_settings().final_energy_flip_margin;
 
 void run(
     const std::string& name, const Mesh& a, const Mesh& b, Image_map ai, Image_map bi, int steps) {
@@ -44,6 +47,7 @@ void run(
   s.history_size = history_size;
   s.energy_decrease_threshold = energy_threshold;
   s.temporal_smoothing = history_size > 0;
+  s.final_energy_flip_margin = energy_flip_margin;
   std::vector<double> step_seconds, builds;
   double last = 0;
   s.callback = [&](const CIT::Optimization_step& r) {
@@ -68,8 +72,12 @@ void run(
      << ", \"energy_final\": " << cit.energy()
      << ", \"step_seconds_median\": " << median(step_seconds)
      << ", \"cit_builds_per_step_median\": " << median(builds) << ", \"threads\": " << threads
-     << ", \"mode_switches\": " << rep.mode_switches << ", \"history\": " << history_size
-     << ", \"history_resets\": " << rep.history_resets
+     << ", \"mode_switches\": " << rep.mode_switches
+     << ", \"energy_flips_from_step\": " << rep.energy_flips_from_step
+     << ", \"energy_before_energy_flips\": "
+     << (rep.energy_flips_from_step >= 0 ? std::to_string(rep.energy_before_energy_flips)
+                                         : std::string("null"))
+     << ", \"history\": " << history_size << ", \"history_resets\": " << rep.history_resets
      << ", \"transport_failures\": " << rep.transport_failures
      << ", \"initial_laplacian_weight\": " << initial_laplacian_weight
      << ", \"energy_decrease_threshold\": " << energy_threshold
@@ -93,6 +101,8 @@ int main(int argc, char** argv) {
       steps = std::max(0, std::atoi(argv[++i]));
     else if(std::string(argv[i]) == "--threshold" && i + 1 < argc)
       energy_threshold = std::atof(argv[++i]);
+    else if(std::string(argv[i]) == "--energy-flips" && i + 1 < argc)
+      energy_flip_margin = std::atof(argv[++i]);
     else if(std::string(argv[i]) == "--history" && i + 1 < argc)
       history_size = std::atoi(argv[++i]);
     else

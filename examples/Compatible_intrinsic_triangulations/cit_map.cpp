@@ -297,6 +297,7 @@ const Counter_field counter_fields[] = {
     {"convexify", "relocations", &Stats::relocations},
     {"split", "splits", &Stats::splits},
     {"min_angle", "min_angle_flips", &Stats::min_angle_flips},
+    {"min_angle", "energy_flips", &Stats::energy_flips},
     {"orientation", "orientation_switches", &Stats::orientation_switches},
 };
 
@@ -324,7 +325,7 @@ const int number_of_counter_fields = int(sizeof(counter_fields) / sizeof(counter
 const int number_of_time_fields = int(sizeof(time_fields) / sizeof(time_fields[0]));
 
 static_assert(sizeof(Stats) ==
-                  sizeof(long) * 14 + sizeof(std::array<long, 5>) + sizeof(double) * 10,
+                  sizeof(long) * 15 + sizeof(std::array<long, 5>) + sizeof(double) * 10,
               "internal::Cit_statistics changed: update counter_fields / time_fields and the "
               "merge_patterns handling in cit_map.cpp so that the report lists every field");
 
@@ -394,6 +395,7 @@ struct Options
   std::array<std::string, 2> texture;  // --texture-a/-b: "", "checker" or an image file
   bool render = false;
   bool fix_anchors = false;
+  std::string energy_flips = "after-convergence"; // --energy-flips: also always, never
   bool quiet = false;
   bool verbose = false;
   bool help = false;
@@ -459,6 +461,13 @@ options:
   --laplacian-weight W  initial weight of the Laplacian preconditioner (default 1 on the
                       surfaces scaled to area 1; the reference implementation uses 1e9, which
                       makes the first hundred steps nearly pure Laplacian smoothing)
+  --energy-flips WHEN  when the CIT's connectivity gets energy-lowering flips after the paper's
+                      max-min-angle flips (corresponding edges flipped while that lowers the
+                      energy of their two faces; see the manual): after-convergence (default:
+                      the optimizer converges with the paper's connectivity, then goes on with
+                      them), always (the initial CIT too; rebuilds the final CIT of a run whose
+                      report has optimization.energy_flips_from_step from its optimized
+                      images, with --steps 0) or never (the paper's connectivity throughout)
   --threads N         threads of the CIT build and the optimizer (the two models are
                       processed at once where they can, the line-search builds run in
                       parallel; results do not depend on N). Default: the hardware threads
@@ -492,7 +501,8 @@ output files (in DIR):
                                            texture_coordinates ("file", the atlas kind or null)
                         input.map_ab/ba    file and vertex/edge/face/snapped image counts
                         input.demo         description of the generated pair (--demo only)
-                        options            fix_anchors, steps (-1: until converged),
+                        options            fix_anchors, energy_flips, steps (-1: until
+                                           converged),
                                            uv_atlas_a/b, texture_a/b, render
                         initialization     landmark input only: orbifold type, weights, cones
                                            (positions and vertices), chosen automatically,
@@ -517,6 +527,9 @@ output files (in DIR):
                                            mode_switches, cit_builds (line-search trials),
                                            history_resets, transport_failures (frame transports
                                            that fell back to the identity),
+                                           energy_flips_from_step (the step after which the
+                                           CIT has energy flips, null if it had none then) and
+                                           energy_before_energy_flips (the energy there),
                                            step_seconds_median; null with --steps 0 or if no CIT
                                            was built
                         overlay            status ("ok" | "failed"), message, build_s (seconds
@@ -698,6 +711,12 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
       o.render = true;
     } else if(arg == "--fix-anchors") {
       o.fix_anchors = true;
+    } else if(arg == "--energy-flips") {
+      error = value(o.energy_flips);
+      if(error.empty() && o.energy_flips != "after-convergence" && o.energy_flips != "always" &&
+         o.energy_flips != "never")
+        error = "unknown --energy-flips '" + o.energy_flips +
+                "' (expected after-convergence, always or never)";
     } else if(arg == "--quiet") {
       o.quiet = true;
     } else if(arg == "--verbose") {
@@ -1196,6 +1215,7 @@ Run_result run_pair(const Pair_inputs& in,
   // landmark input: the cone landmarks map exactly onto each other and are kept as anchors
   const bool fix_anchors = opt.fix_anchors || !in.landmarks_a.empty();
   options["fix_anchors"] = fix_anchors;
+  options["energy_flips"] = opt.energy_flips;
   options["steps"] = opt.steps;
   options["uv_atlas_a"] = opt.uv_atlas[0].empty() ? Json() : Json(opt.uv_atlas[0]);
   options["uv_atlas_b"] = opt.uv_atlas[1].empty() ? Json() : Json(opt.uv_atlas[1]);
@@ -1519,6 +1539,8 @@ Run_result run_pair(const Pair_inputs& in,
   // ---- build the CIT
   CIT::Initialization_options init;
   init.fix_anchors = fix_anchors;
+  if(opt.energy_flips == "always")
+    init.energy_flip_margin = CIT::Optimization_settings().final_energy_flip_margin;
   // both models' insertions and Delaunay flips at once (the same CIT)
   init.threads = opt.threads == 1 || std::thread::hardware_concurrency() < 2 ? 1 : 2;
   t = Clock::now();
@@ -1650,6 +1672,8 @@ Run_result run_pair(const Pair_inputs& in,
     settings.checkpoint_file = opt.checkpoint;
     settings.checkpoint_interval = int(std::min<long>(opt.checkpoint_every, INT_MAX));
     settings.resume_file = opt.resume;
+    if(opt.energy_flips == "never")
+      settings.final_energy_flip_margin = -1;
     if(opt.laplacian_weight >= 0)
       settings.initial_laplacian_weight = opt.laplacian_weight;
     settings.threads = opt.threads > 0 ? int(std::min<long>(opt.threads, 64))
@@ -1666,7 +1690,8 @@ Run_result run_pair(const Pair_inputs& in,
           std::ostringstream line;
           line << prefix << "step " << row.step << "  energy " << fixed(row.energy, 6)
                << "  step size " << std::setprecision(3) << row.step_size << "  mode " << mode
-               << "  elapsed " << fixed(row.seconds, 1) << " s";
+               << (row.energy_flips ? " (energy flips)" : "") << "  elapsed "
+               << fixed(row.seconds, 1) << " s";
           if(opt.steps > 0) {
             std::vector<double> d = step_seconds;
             std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
@@ -1706,6 +1731,10 @@ Run_result run_pair(const Pair_inputs& in,
     o["cit_builds"] = r.cit_builds;
     o["history_resets"] = r.history_resets;
     o["transport_failures"] = r.transport_failures;
+    o["energy_flips_from_step"] =
+        r.energy_flips_from_step >= 0 ? Json(r.energy_flips_from_step) : Json();
+    o["energy_before_energy_flips"] =
+        r.energy_flips_from_step >= 0 ? Json(r.energy_before_energy_flips) : Json();
     if(step_seconds.empty()) {
       o["step_seconds_median"] = Json();
     } else {

@@ -157,6 +157,51 @@ TEST_CASE("two threads build the same CIT", "[compatible]") {
   CHECK(e1 != CIT::OK);
 }
 
+TEST_CASE("energy flips lower the energy of the same images", "[compatible]") {
+  // Initialization_options::energy_flip_margin: after the max-min-angle flips, corresponding
+  // edges are flipped while that lowers the energy of their two faces
+  CIT::Demo_pair_options o;
+  o.target_faces = 1500;
+  const int genus = GENERATE(0, 1);
+  INFO("genus " << genus);
+  Mesh a, b;
+  auto ai = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+  auto bi = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+  if(genus == 0)
+    CIT::make_demo_pair_genus0(a, b, ai, bi, o);
+  else
+    CIT::make_demo_pair_genus1(a, b, ai, bi, o);
+  Cit paper(a, b), flipped(a, b);
+  REQUIRE(paper.initialize(ai, bi) == CIT::OK);
+  REQUIRE(paper.statistics().energy_flips == 0);
+  CIT::Initialization_options options;
+  options.energy_flip_margin = 1e-9;
+  REQUIRE(flipped.initialize(ai, bi, options) == CIT::OK);
+  std::ostringstream why;
+  const bool valid = flipped.is_valid(ai, bi, &why);
+  INFO(why.str());
+  REQUIRE(valid);
+  const CIT::Initialization_statistics& s = flipped.statistics();
+  WARN("genus " << genus << ": energy " << paper.energy() << " -> " << flipped.energy() << " with "
+                << s.energy_flips << " energy flips");
+  // the same pipeline up to the energy flips, each of which lowers the energy
+  CHECK(s.min_angle_flips == paper.statistics().min_angle_flips);
+  REQUIRE(s.energy_flips > 0);
+  REQUIRE(flipped.energy() < paper.energy());
+  // a second pass finds nothing to flip: no flippable edge lowers its faces' energy further
+  Cit again = flipped;
+  again.core().flip_to_lower_energy(1e-9);
+  CHECK(again.statistics().energy_flips == s.energy_flips);
+  // deterministic: the same images give the same CIT, with one or two threads
+  Cit two(a, b);
+  options.threads = 2;
+  REQUIRE(two.initialize(ai, bi, options) == CIT::OK);
+  CHECK(two.energy() == flipped.energy());
+  CHECK(two.statistics().energy_flips == s.energy_flips);
+  // the vertices and the overlay are those of a CIT: the map is still a bijection
+  REQUIRE(flipped.overlay_status() == CIT::OK);
+}
+
 TEST_CASE("the energy of the identity map is 4", "[compatible]") {
   Mesh a, b;
   CIT::make_sliver_mesh(a, 120, 3);

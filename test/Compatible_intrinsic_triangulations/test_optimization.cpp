@@ -524,6 +524,77 @@ Loc radial_image(const Mesh& m, const K::Point_3& x) {
 
 } // namespace
 
+TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimization]") {
+  // a threshold no step can pass: every step is unsuccessful, so the first convergence comes
+  // after two steps (one per mode), the second two steps after the switch
+  Pair p;
+  make_generated_pair(p, 600);
+  CIT::Optimization_settings s;
+  s.energy_decrease_threshold = 1e3;
+  SECTION("switch on") {
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+    const CIT::Optimization_report r = run_optimizer(cit, s, p);
+    REQUIRE(r.status == CIT::Optimization_report::CONVERGED);
+    REQUIRE(r.energy_flips_from_step == 2);
+    REQUIRE(r.steps == 4);
+    CHECK(r.energy_before_energy_flips == r.rows[2].energy);
+    // the final CIT has the energy flips, and rebuilding it from its images with the same
+    // options gives it again
+    REQUIRE(cit.initialization_options().energy_flip_margin == s.final_energy_flip_margin);
+    REQUIRE(cit.statistics().energy_flips > 0);
+    std::array<std::vector<Surface_point>, 2> images;
+    for(int side = 0; side < 2; ++side)
+      for(int i = 0; i < cit.triangulation(side).number_of_original_vertices(); ++i)
+        images[side].push_back(cit.built_from(side, i));
+    Cit again(p.a, p.b);
+    REQUIRE(again.initialize_from_points(images, cit.initialization_options()) == CIT::OK);
+    CHECK(again.energy() == cit.energy());
+    // the paper's connectivity gives a higher energy for the same images
+    Cit paper(p.a, p.b);
+    CIT::Initialization_options o = cit.initialization_options();
+    o.energy_flip_margin = -1;
+    REQUIRE(paper.initialize_from_points(images, o) == CIT::OK);
+    CHECK(paper.energy() > cit.energy());
+  }
+  SECTION("switch off") {
+    s.final_energy_flip_margin = -1;
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+    const CIT::Optimization_report r = run_optimizer(cit, s, p);
+    REQUIRE(r.status == CIT::Optimization_report::CONVERGED);
+    REQUIRE(r.steps == 2);
+    REQUIRE(r.energy_flips_from_step == -1);
+    REQUIRE(cit.statistics().energy_flips == 0);
+  }
+  SECTION("resume after the switch") {
+    Cit whole(p.a, p.b);
+    REQUIRE(whole.initialize(p.a_img, p.b_img) == CIT::OK);
+    const CIT::Optimization_report r_whole = whole.optimize(s);
+    REQUIRE(r_whole.steps == 4);
+    const std::string file = "cit_checkpoint_test_flips.txt";
+    Cit first(p.a, p.b);
+    REQUIRE(first.initialize(p.a_img, p.b_img) == CIT::OK);
+    CIT::Optimization_settings s1 = s;
+    s1.max_steps = 3;
+    s1.checkpoint_file = file;
+    REQUIRE(first.optimize(s1).energy_flips_from_step == 2);
+    Cit second(p.a, p.b);
+    CIT::Optimization_settings s2 = s;
+    s2.resume_file = file;
+    const CIT::Optimization_report r_second = second.optimize(s2);
+    INFO(r_second.message);
+    std::remove(file.c_str());
+    REQUIRE(r_second.status == CIT::Optimization_report::CONVERGED);
+    REQUIRE(r_second.energy_flips_from_step == 2);
+    CHECK(r_second.energy_before_energy_flips == r_whole.energy_before_energy_flips);
+    REQUIRE(r_second.rows.size() == r_whole.rows.size());
+    for(std::size_t k = 0; k < r_whole.rows.size(); ++k)
+      REQUIRE(r_second.rows[k].energy == r_whole.rows[k].energy);
+    CHECK(second.initialization_options().energy_flip_margin == s.final_energy_flip_margin);
+  }
+}
+
 TEST_CASE("two tessellations of a sphere: the energy goes toward 4", "[optimization]") {
   Pair p;
   CIT::make_icosphere(p.a, 2);

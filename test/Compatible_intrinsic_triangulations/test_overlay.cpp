@@ -401,12 +401,17 @@ void check_texture(const Cit& cit,
 }
 
 template <class MakePair>
-void check_demo(MakePair make, const CIT::Demo_pair_options& o, const char* name) {
+void check_demo(MakePair make,
+                const CIT::Demo_pair_options& o,
+                const char* name,
+                const CIT::Initialization_options& io = CIT::Initialization_options()) {
   Pair p;
   make(p.a, p.b, p.a_img, p.b_img, o);
   Cit cit(p.a, p.b);
   INFO(name);
-  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  REQUIRE(cit.initialize(p.a_img, p.b_img, io) == CIT::OK);
+  if(io.energy_flip_margin >= 0)
+    REQUIRE(cit.statistics().energy_flips > 0);
   check_overlay(cit, p.a, p.b, name);
 }
 
@@ -434,6 +439,11 @@ TEST_CASE("overlay of generated pairs", "[overlay]") {
     o.equal_vertex_counts = true;
     o.offset_parameters = false;
     check_demo([](auto&... x) { return CIT::make_demo_pair_genus1(x...); }, o, "anchored");
+  }
+  SECTION("genus 1, energy flips") {
+    CIT::Initialization_options io;
+    io.energy_flip_margin = 1e-9;
+    check_demo([](auto&... x) { return CIT::make_demo_pair_genus1(x...); }, o, "energy flips", io);
   }
 }
 

@@ -49,6 +49,10 @@ struct Initialization_options
   /// threads for the insertion of the images and the Delaunay flips (the two models are
   /// processed at once with 2 or more); the result does not depend on it
   int threads = 1;
+  /// after the max-min-angle flips, flip corresponding edges (flippable on both sides) while a
+  /// flip lowers the symmetric Dirichlet energy of its two faces by more than this relative
+  /// amount; negative (the default): no such flips, the connectivity of the paper
+  double energy_flip_margin = -1;
 };
 
 /// \ingroup PkgCITRef
@@ -302,6 +306,8 @@ public:
     c.stats.seconds_split = c.seconds_since(t);
     t = Clock::now();
     c.flip_to_maximize_min_angle();
+    if(m_options.energy_flip_margin >= 0)
+      c.flip_to_lower_energy(m_options.energy_flip_margin);
     c.stats.seconds_min_angle = c.seconds_since(t);
     c.normalize_orientations();
     c.valid = true;

@@ -30,6 +30,7 @@ struct Initialization_statistics
   long relocations = 0;              ///< vertices moved by the convexification of concave patches
   long splits = 0;                   ///< merged vertices split apart
   long min_angle_flips = 0;          ///< pair flips raising the minimum angle
+  long energy_flips = 0;             ///< pair flips lowering the distortion energy
   long orientation_switches = 0;     ///< halfedge side switches of the orientation normalization
   double seconds_insert = 0;         ///< insertion of the vertex images
   double seconds_delaunay = 0;       ///< restricted Delaunay flipping

@@ -5,6 +5,7 @@
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_OPTIMIZATION_SETTINGS_H
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,10 @@ struct Optimization_step
   bool first_order = false;    ///< whether the step was taken in first-order mode
   double laplacian_weight = 0; ///< `wL` after the step
   int cit_builds = 0;          ///< CITs built to find this step (line-search trials)
-  double seconds = 0;          ///< time since the start of `optimize()`
+  /// whether the CIT after the step has energy flips (see
+  /// `Optimization_settings::final_energy_flip_margin`)
+  bool energy_flips = false;
+  double seconds = 0; ///< time since the start of `optimize()`
 };
 
 /// \ingroup PkgCITRef
@@ -52,6 +56,14 @@ struct Optimization_settings
   /// (two CIT builds instead of two searches: the three directions differ little), with full
   /// searches for them only when the l = 0 search finds no step
   bool search_every_laplacian_weight = false;
+  /// the connectivity phase (a departure from the paper, see the manual): when the optimization
+  /// converges with a CIT whose connectivity is the paper's (max-min-angle flips only,
+  /// `Initialization_options::energy_flip_margin` negative), the CIT is rebuilt from the same
+  /// images with energy-lowering flips of this relative margin and the optimization goes on
+  /// with them until it converges again. The energy jumps where the max-min-angle connectivity
+  /// changes, and the first convergence is at such a jump; the energy flips lower the energy
+  /// of the same images and let the steps go on. Negative: stop at the first convergence.
+  double final_energy_flip_margin = 1e-9;
   /// the factor by which the maximum step grows or shrinks while it is searched
   double max_step_factor = 1.2;
   /// the factor by which a step is shortened while the Armijo condition fails
@@ -123,6 +135,12 @@ struct Optimization_report
   double line_search_seconds = 0;
   /// seconds spent on the temporal transport of the history
   double transport_seconds = 0;
+  /// the number of accepted steps after which the CIT was rebuilt with energy flips (see
+  /// `Optimization_settings::final_energy_flip_margin`), -1 if it was not
+  int energy_flips_from_step = -1;
+  /// the energy at that point, before the rebuild (the result with the paper's connectivity);
+  /// NaN if there was no rebuild
+  double energy_before_energy_flips = std::numeric_limits<double>::quiet_NaN();
   std::vector<Optimization_step> rows; ///< row 0: initial state, then one per accepted step
   std::string message;                 ///< a readable summary
 };

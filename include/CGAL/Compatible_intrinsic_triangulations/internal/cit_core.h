@@ -1455,6 +1455,53 @@ public:
     }
   }
 
+  /// flips corresponding edges, both flippable, while the flip lowers the symmetric Dirichlet
+  /// energy of the two faces of the diamond by more than a relative `margin`; each flip lowers
+  /// the total energy, so the pass ends
+  void flip_to_lower_energy(double margin) {
+    const int ne = T(0).edges_capacity();
+    std::vector<char> queued(ne, 1);
+    std::deque<int> q;
+    for(int e = 0; e < ne; ++e)
+      if(T(0).edge_alive(e))
+        q.push_back(e);
+      else
+        queued[e] = 0;
+    const Triangulation& A = T(0);
+    const Triangulation& B = T(1);
+    while(!q.empty()) {
+      const int e = q.front();
+      q.pop_front();
+      queued[e] = 0;
+      const int eB = partner_edge(0, e);
+      if(eB == null_index || !flippable(0, e) || !flippable(1, eB))
+        continue;
+      const int h = 2 * e, g = h ^ 1;
+      const int hB = partner_halfedge(0, h), gB = hB ^ 1;
+      const double before = face_energy(A, h, B, hB) + face_energy(A, g, B, gB);
+      Vec2 i, j, k, l;
+      tri[0].diamond_layout(e, i, j, k, l);
+      const double dA = std::sqrt(dot(k - l, k - l));
+      tri[1].diamond_layout(eB, i, j, k, l);
+      const double dB = std::sqrt(dot(k - l, k - l));
+      // the faces after the flip, corners in corresponding order: (l, j, k) and (k, i, l)
+      const double after = lengths_energy(dA, A.length(A.prev(g)), A.length(A.next(h)), dB,
+                                          B.length(B.prev(gB)), B.length(B.next(hB))) +
+                           lengths_energy(dA, A.length(A.prev(h)), A.length(A.next(g)), dB,
+                                          B.length(B.prev(hB)), B.length(B.next(gB)));
+      if(!(after < before * (1 - margin)))
+        continue;
+      do_flip(0, e);
+      do_flip(1, eB);
+      ++stats.energy_flips;
+      for(int f : {A.next(h), A.prev(h), A.next(g), A.prev(g)})
+        if(!queued[f >> 1]) {
+          queued[f >> 1] = 1;
+          q.push_back(f >> 1);
+        }
+    }
+  }
+
   // ------------------------------------------------------------------ orientation
   /// orients corresponding intrinsic edges alike: along A's input edge if the edge runs along
   /// one, else along B's, else from the smaller id to the larger
@@ -1502,11 +1549,19 @@ public:
   }
   /// energy of the face pair starting at corresponding halfedges h (A) and g (B)
   double face_energy(const Triangulation& A, int h, const Triangulation& B, int g) const {
+    return lengths_energy(A.length(h), A.length(A.next(h)), A.length(A.prev(h)), B.length(g),
+                          B.length(B.next(g)), B.length(B.prev(g)));
+  }
+  /// energy of the face pair with consecutive side lengths (a0, a1, a2) on A, (b0, b1, b2) on B
+  /// (before the scaling to area 1)
+  double lengths_energy(double a0, double a1, double a2, double b0, double b1, double b2) const {
     const double sa = area_scale[0], sb = area_scale[1];
-    const double a0 = sa * A.length(h), a1 = sa * A.length(A.next(h)),
-                 a2 = sa * A.length(A.prev(h));
-    const double b0 = sb * B.length(g), b1 = sb * B.length(B.next(g)),
-                 b2 = sb * B.length(B.prev(g));
+    a0 *= sa;
+    a1 *= sa;
+    a2 *= sa;
+    b0 *= sb;
+    b1 *= sb;
+    b2 *= sb;
     const Vec2 pa = third_corner(a0, a1, a2), pb = third_corner(b0, b1, b2);
     // D = [c1 - c0, c2 - c0] with c0 = 0, c1 = (l0, 0)
     const double areaA = 0.5 * a0 * pa.y, areaB = 0.5 * b0 * pb.y;

@@ -90,6 +90,7 @@ public:
       Optimization_step row0;
       row0.energy = m_cit.energy();
       row0.laplacian_weight = st.wL;
+      row0.energy_flips = m_cit.initialization_options().energy_flip_margin >= 0;
       report.rows.push_back(row0);
       if(m_set.callback && !m_set.callback(row0)) {
         report.status = Optimization_report::CANCELLED;
@@ -138,6 +139,7 @@ public:
         r.first_order = first_order;
         r.laplacian_weight = wL;
         r.cit_builds = m_builds;
+        r.energy_flips = m_cit.initialization_options().energy_flip_margin >= 0;
         r.seconds = seconds_before + elapsed();
         report.rows.push_back(r);
         if(m_set.callback && !m_set.callback(r)) {
@@ -150,6 +152,8 @@ public:
         continue;
       }
       if(successes == 0 && successes_before == 0) {
+        if(switch_to_energy_flips(st, report))
+          continue;
         report.status = Optimization_report::CONVERGED;
         break;
       }
@@ -198,7 +202,6 @@ public:
   }
 
 private:
-  // ---------------------------------------------------------------- state and checkpoints
   // what the optimizer carries from one step to the next (besides the CIT and m_smax)
   struct State
   {
@@ -206,6 +209,35 @@ private:
     bool first_order = false;
     int successes = 0, successes_before = 1;
   };
+
+  // ---------------------------------------------------------------- energy flips
+  // At the first convergence with the paper's connectivity (no energy flips), rebuilds the CIT
+  // from the same images with energy-lowering flips (Optimization_settings::
+  // final_energy_flip_margin) and restarts the mode schedule: the trial CITs inherit the
+  // option. Returns false (nothing changed) if the switch is off, was made already, or the
+  // rebuild fails.
+  bool switch_to_energy_flips(State& st, Optimization_report& report) {
+    if(m_set.final_energy_flip_margin < 0 || m_cit.initialization_options().energy_flip_margin >= 0)
+      return false;
+    Initialization_options o = m_cit.initialization_options();
+    o.energy_flip_margin = m_set.final_energy_flip_margin;
+    o.threads = std::min(2, std::max(1, m_set.threads));
+    const Images x = images(m_cit);
+    Cit rebuilt(m_cit);
+    if(rebuilt.initialize_from_points(x, o) != OK || !(rebuilt.energy() <= m_cit.energy()))
+      return false;
+    report.energy_flips_from_step = report.steps;
+    report.energy_before_energy_flips = m_cit.energy();
+    m_cit = std::move(rebuilt);
+    st.first_order = false;
+    st.successes = 0;
+    st.successes_before = 1;
+    m_smax = -1;
+    m_history.clear(); // gradients and Hessians of the other connectivity
+    return true;
+  }
+
+  // ---------------------------------------------------------------- state and checkpoints
 
   static void write_hex(std::ostream& os, double x) {
     char buf[64];
@@ -243,13 +275,17 @@ private:
         return false;
       }
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 4\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+      os << "cit-optimizer-checkpoint 5\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
          << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
       write_hex(os, o.zero_weight);
       os << ' ';
       write_hex(os, o.flip_min_relative_area);
+      os << ' ';
+      write_hex(os, o.energy_flip_margin);
+      os << "\nenergy_flips " << report.energy_flips_from_step << ' ';
+      write_hex(os, report.energy_before_energy_flips);
       os << "\nstate " << report.steps << ' ';
       write_hex(os, st.wL);
       os << ' ';
@@ -327,9 +363,10 @@ private:
     };
     std::string tag;
     int version = 0;
-    // version 3 adds the transport failures to the state line, version 4 the ordering line
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 4)
-      return bad("not an optimizer checkpoint (versions 2 to 4)");
+    // version 3 adds the transport failures to the state line, version 4 the ordering line,
+    // version 5 the energy flip margin to the options and the energy_flips line
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 5)
+      return bad("not an optimizer checkpoint (versions 2 to 5)");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -343,6 +380,13 @@ private:
        !read_hex(is, o.zero_weight) || !read_hex(is, o.flip_min_relative_area))
       return bad("bad options line");
     o.fix_anchors = anchors != 0;
+    if(version >= 5) {
+      if(!read_hex(is, o.energy_flip_margin))
+        return bad("bad options line");
+      if(!(is >> tag >> report.energy_flips_from_step) || tag != "energy_flips" ||
+         !read_hex(is, report.energy_before_energy_flips))
+        return bad("bad energy_flips line");
+    }
     int first_order = 0;
     if(!(is >> tag >> report.steps) || tag != "state" || !read_hex(is, st.wL) ||
        !read_hex(is, m_smax) ||
@@ -376,6 +420,8 @@ private:
          !read_hex(is, r.laplacian_weight) || !(is >> r.cit_builds) || !read_hex(is, r.seconds))
         return bad("bad step row");
       r.first_order = fo != 0;
+      r.energy_flips = o.energy_flip_margin >= 0 && (report.energy_flips_from_step < 0 ||
+                                                     r.step > report.energy_flips_from_step);
     }
     if(!(is >> tag) || tag != "images")
       return bad("missing images");
