@@ -867,42 +867,73 @@ private:
   }
 
   // ---------------------------------------------------------------- directions
-  // solves K x = b by conjugate gradients preconditioned with the factorization M of a matrix
-  // close to K (K = H + c wL P and M of H + wL P: the condition number of M^-1 K is at most
-  // max(c, 1/c)); false if the relative residual does not reach `tolerance`
+  // solves K_q x_q = b_q for the columns q of B by conjugate gradients preconditioned with the
+  // factorization M of a matrix close to every K_q (K_q = H + c_q wL P and M of H + wL P: the
+  // condition number of M^-1 K_q is at most max(c_q, 1/c_q)). The columns are iterated
+  // together, so that every application of M (a solve for all columns in one pass over the
+  // factor) serves all of them; K(V) applies K_q to column q of V. Each column follows its own
+  // iteration and is no longer updated once converged. Returns per column whether its relative
+  // residual reached `tolerance`.
   template <class Solve, class Apply>
-  static bool preconditioned_cg(const Apply& K,
-                                const Solve& M,
-                                const Eigen::VectorXd& b,
-                                Eigen::VectorXd& x,
-                                double tolerance,
-                                int max_iterations) {
-    x = M(b);
-    const double bnorm = b.norm();
-    if(bnorm == 0)
-      return true;
-    if(x.size() != b.size())
-      return false;
-    Eigen::VectorXd r = b - K(x);
-    Eigen::VectorXd z = M(r);
-    Eigen::VectorXd p = z;
-    double rz = r.dot(z);
-    for(int it = 0; it < max_iterations; ++it) {
-      if(r.norm() <= tolerance * bnorm)
-        return true;
-      const Eigen::VectorXd Kp = K(p);
-      const double pKp = p.dot(Kp);
-      if(!(pKp > 0))
-        return false;
-      const double alpha = rz / pKp;
-      x += alpha * p;
-      r -= alpha * Kp;
-      z = M(r);
-      const double rz_new = r.dot(z);
-      p = z + (rz_new / rz) * p;
-      rz = rz_new;
+  static std::vector<char> preconditioned_cg(const Apply& K,
+                                             const Solve& M,
+                                             const Eigen::MatrixXd& B,
+                                             Eigen::MatrixXd& X,
+                                             double tolerance,
+                                             int max_iterations) {
+    const Eigen::Index m = B.cols();
+    std::vector<char> ok(static_cast<std::size_t>(m), 0);
+    X = M(B);
+    if(X.rows() != B.rows() || X.cols() != m)
+      return ok;
+    Eigen::MatrixXd R = B - K(X);
+    Eigen::MatrixXd Z = M(R);
+    if(Z.rows() != B.rows() || Z.cols() != m)
+      return ok;
+    Eigen::MatrixXd P = Z;
+    const std::size_t columns = std::size_t(m);
+    std::vector<double> rz(columns, 0.0), bnorm(columns, 0.0);
+    std::vector<char> active(columns, 1);
+    for(Eigen::Index j = 0; j < m; ++j) {
+      rz[j] = R.col(j).dot(Z.col(j));
+      bnorm[j] = B.col(j).norm();
     }
-    return r.norm() <= tolerance * bnorm;
+    for(int it = 0;; ++it) {
+      bool any = false;
+      for(Eigen::Index j = 0; j < m; ++j)
+        if(active[j] && R.col(j).norm() <= tolerance * bnorm[j]) {
+          active[j] = 0;
+          ok[j] = 1;
+        } else if(active[j]) {
+          any = true;
+        }
+      if(!any || it == max_iterations)
+        break;
+      const Eigen::MatrixXd KP = K(P);
+      for(Eigen::Index j = 0; j < m; ++j) {
+        if(!active[j])
+          continue;
+        const double pKp = P.col(j).dot(KP.col(j));
+        if(!(pKp > 0)) {
+          active[j] = 0; // not positive definite along p: failed
+          continue;
+        }
+        const double alpha = rz[j] / pKp;
+        X.col(j) += alpha * P.col(j);
+        R.col(j) -= alpha * KP.col(j);
+      }
+      Z = M(R);
+      if(Z.rows() != B.rows() || Z.cols() != m)
+        return std::vector<char>(std::size_t(m), 0);
+      for(Eigen::Index j = 0; j < m; ++j) {
+        if(!active[j])
+          continue;
+        const double rz_new = R.col(j).dot(Z.col(j));
+        P.col(j) = Z.col(j) + (rz_new / rz[j]) * P.col(j);
+        rz[j] = rz_new;
+      }
+    }
+    return ok;
   }
 
   // the smoothed gradient and Hessian: g + sum_k 2^-k g_k (paper Sec. 6.2, history newest
@@ -1029,12 +1060,13 @@ private:
     Sparse K0;
     Eigen::SimplicialLDLT<Sparse> fallback;
     bool factorized = false, use_fallback = false, consistent = false;
-    auto solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+    auto solve = [&](const auto& b) {
+      typedef std::decay_t<decltype(b)> Dense;
       if(!factorized)
-        return Eigen::VectorXd();
-      Eigen::VectorXd r = use_fallback ? Eigen::VectorXd(fallback.solve(b)) : m_cholesky.solve(b);
+        return Dense();
+      Dense r = use_fallback ? Dense(fallback.solve(b)) : Dense(m_cholesky.solve(b));
       if(use_fallback && fallback.info() != Eigen::Success)
-        r.resize(0);
+        r.resize(0, b.cols());
       return r;
     };
     // fixed variables do not move; a direction is usable if it descends
@@ -1058,14 +1090,27 @@ private:
         w.d = -gs;
       } else {
         K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
-        factorized = m_cholesky.factorize(K0);
+        // a worn kept ordering (the factorization costs noticeably more than with a fresh one)
+        // is replaced for the next steps by one computed beside the numeric factorization
+        Sparse_cholesky_with_kept_ordering::Ordering fresh;
+        const bool analyzed = m_cholesky.analyze(K0);
+        const bool worn = analyzed && m_cholesky.ordering_is_worn();
+        run_beside(
+            m_set.threads > 1 && worn,
+            [&] { factorized = analyzed && m_cholesky.factorize_analyzed(); },
+            [&] {
+              if(worn)
+                fresh = m_cholesky.compute_ordering();
+            });
+        if(!fresh.permutation.empty())
+          m_cholesky.set_ordering(std::move(fresh.permutation), fresh.flops);
         use_fallback = false;
         if(!factorized && Sparse_cholesky_with_kept_ordering::is_cholmod) {
           // Eigen's LDL^T where CHOLMOD's LL^T fails (without CHOLMOD it was that already)
           fallback.compute(K0);
           factorized = use_fallback = fallback.info() == Eigen::Success;
         }
-        w.d = solve(-gs);
+        w.d = solve(Eigen::VectorXd(-gs));
       }
       finish(middle);
       if(usable[middle] || m_history.empty())
@@ -1076,24 +1121,38 @@ private:
     // the other Laplacian weights by conjugate gradients preconditioned with the
     // factorization (K = K0 + c P is close to K0)
     auto other_directions = [&]() {
-      for(std::size_t q : others) {
-        Search& w = searches[q];
-        w.d.resize(0);
-        if(factorized) {
-          const double c = wL * (std::pow(m_set.laplacian_weight_factor, ls[q]) - 1);
-          auto K = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-            return K0 * v + c * (m_P * v);
-          };
-          if(!preconditioned_cg(K, solve, Eigen::VectorXd(-gs), w.d, 1e-12, 200)) {
+      const Eigen::Index m = Eigen::Index(others.size());
+      std::vector<double> c(others.size());
+      for(std::size_t j = 0; j < others.size(); ++j) {
+        searches[others[j]].d.resize(0);
+        c[j] = wL * (std::pow(m_set.laplacian_weight_factor, ls[others[j]]) - 1);
+      }
+      if(factorized && m > 0) {
+        auto K = [&](const Eigen::MatrixXd& V) -> Eigen::MatrixXd {
+          Eigen::MatrixXd KV = K0 * V;
+          const Eigen::MatrixXd PV = m_P * V;
+          for(Eigen::Index j = 0; j < m; ++j)
+            KV.col(j) += c[j] * PV.col(j);
+          return KV;
+        };
+        const Eigen::MatrixXd B = (-gs).replicate(1, m);
+        Eigen::MatrixXd X;
+        const std::vector<char> ok = preconditioned_cg(K, solve, B, X, 1e-12, 200);
+        for(Eigen::Index j = 0; j < m; ++j) {
+          Search& w = searches[others[j]];
+          if(ok[j]) {
+            w.d = X.col(j);
+          } else {
             // far from l = 0 (should not happen): factorize this matrix too
-            Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c * m_P));
+            Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c[j] * m_P));
             w.d = own.solve(-gs);
             if(own.info() != Eigen::Success)
               w.d.resize(0);
           }
         }
-        finish(q);
       }
+      for(std::size_t q : others)
+        finish(q);
     };
     m_stage_seconds[1] += seconds_since(t);
     // the maximum step is carried between steps as the largest displacement of an image
@@ -1171,32 +1230,18 @@ private:
       };
       from(0);
     };
-    // a worn ordering (the factorization costs noticeably more than with a fresh one) is
-    // replaced for the next steps, while the line search runs
-    auto refresh_ordering = [&]() {
-      if(first_order || !factorized || use_fallback || !m_cholesky.ordering_is_worn())
-        return;
-      Sparse_cholesky_with_kept_ordering::Ordering o = m_cholesky.compute_ordering();
-      if(!o.permutation.empty())
-        m_cholesky.set_ordering(std::move(o.permutation), o.flops);
-    };
     if(m_set.search_every_laplacian_weight || others.empty()) {
       other_directions();
-      refresh_ordering();
       std::vector<std::size_t> all(ls.size());
       for(std::size_t q = 0; q < ls.size(); ++q)
         all[q] = q;
       run_all(all, run_search);
     } else {
-      // the other directions are solved (and a worn ordering replaced) while the l = 0 search
-      // runs, on a slot of their own
+      // the other directions are solved while the l = 0 search runs (without a build slot of
+      // their own: conjugate gradients take a fraction of one build, and holding a slot would
+      // keep the search's first builds on one thread)
       run_beside(
-          m_set.threads > 1, [&] { run_search(middle); },
-          [&] {
-            const Slot_holder slot(m_set.threads > 1 ? &slots : nullptr, false);
-            other_directions();
-            refresh_ordering();
-          });
+          m_set.threads > 1, [&] { run_search(middle); }, [&] { other_directions(); });
       if(searches[middle].ok)
         run_all(others, [&](std::size_t q) { run_at_step(q, searches[middle]); });
       else // no step along the current weight's direction: full searches for the others

@@ -9,9 +9,10 @@
 // fill-reducing ordering is the expensive part of the analysis (a nested dissection takes
 // about half as long as the numeric factorization at 10k unknowns), so it is kept from one
 // matrix to the next while the factorization it gives costs at most `max_flop_growth` times
-// the flops it cost on the matrix it was computed for; then a new ordering is computed (the
-// better of AMD and nested dissection). The ordering is part of the optimizer's state (a
-// resumed run must factorize in the same order to give the same steps), hence its accessors.
+// the flops it cost on the matrix it was computed for; then a new ordering is computed (nested
+// dissection by METIS, AMD where CHOLMOD has no METIS). The ordering is part of the optimizer's
+// state (a resumed run must factorize in the same order to give the same steps), hence its
+// accessors.
 //
 // With SuiteSparse (CGAL_CIT_USE_CHOLMOD) this is CHOLMOD's supernodal LL^T; without it,
 // Eigen's SimplicialLDLT with its own AMD ordering at every matrix (no ordering is kept).
@@ -70,8 +71,13 @@ public:
 
   /// factorizes the symmetric positive definite `K` (both triangles stored, the lower one read);
   /// false on failure (not positive definite, out of memory)
-  bool factorize(const Sparse& K) {
-    m_ok = false;
+  bool factorize(const Sparse& K) { return analyze(K) && factorize_analyzed(); }
+
+  /// the first half of `factorize()`: the symbolic analysis of `K` with the kept ordering (or
+  /// a new one, see `max_flop_growth`); afterwards `ordering_is_worn()` and `compute_ordering()`
+  /// refer to K, and `compute_ordering()` may run beside `factorize_analyzed()`
+  bool analyze(const Sparse& K) {
+    m_ok = m_analyzed = false;
 #ifdef CGAL_CIT_USE_CHOLMOD
     free_factor();
     m_lower = K.triangularView<Eigen::Lower>();
@@ -104,13 +110,27 @@ public:
       ++m_computed;
     }
     m_last_flops = m_common.fl;
+#else
+    m_pending = K;
+    ++m_computed;
+#endif
+    m_analyzed = true;
+    return true;
+  }
+
+  /// the second half of `factorize()`, after a successful `analyze()`
+  bool factorize_analyzed() {
+    if(!m_analyzed)
+      return false;
+#ifdef CGAL_CIT_USE_CHOLMOD
+    cholmod_sparse A = Eigen::viewAsCholmod(m_lower);
+    A.stype = -1;
     cholmod_factorize(&A, m_factor, &m_common);
     m_ok = m_common.status == CHOLMOD_OK && m_factor->minor == m_factor->n;
 #else
-    m_simplicial.compute(K);
+    m_simplicial.compute(m_pending);
     // LDL^T also factorizes indefinite matrices: positive definite means a positive D
     m_ok = m_simplicial.info() == Eigen::Success && (m_simplicial.vectorD().array() > 0).all();
-    ++m_computed;
 #endif
     return m_ok;
   }
@@ -118,18 +138,25 @@ public:
   /// `Eigen::Success` after a successful factorization
   Eigen::ComputationInfo info() const { return m_ok ? Eigen::Success : Eigen::NumericalIssue; }
 
-  /// the solution of K x = b for the last factorized K
+  /// the solution of K x = b for the last factorized K (empty on failure)
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
-    Eigen::VectorXd x;
+    Eigen::MatrixXd x = solve(Eigen::MatrixXd(b));
+    return x.size() == 0 ? Eigen::VectorXd() : Eigen::VectorXd(x.col(0));
+  }
+
+  /// the solutions of K X = B for the columns of B at once (one pass over the factor for all
+  /// of them with CHOLMOD); empty on failure
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
+    Eigen::MatrixXd x;
     if(!m_ok)
       return x;
 #ifdef CGAL_CIT_USE_CHOLMOD
-    Eigen::VectorXd rhs = b;
+    Eigen::MatrixXd rhs = b;
     cholmod_dense B = Eigen::viewAsCholmod(rhs);
     cholmod_dense* X = cholmod_solve(CHOLMOD_A, m_factor, &B, &m_common);
     if(!X)
       return x;
-    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(X->x), b.size());
+    x = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(X->x), b.rows(), b.cols());
     cholmod_free_dense(&X, &m_common);
 #else
     x = m_simplicial.solve(b);
@@ -137,17 +164,19 @@ public:
     return x;
   }
 
-  /// whether the last factorization succeeded with a worn kept ordering
+  /// whether the last analysis used a worn kept ordering
   bool ordering_is_worn() const {
-    return m_ok && !m_ordering.empty() && m_last_flops > refresh_flop_growth * m_ordering_flops;
+    return m_analyzed && !m_ordering.empty() &&
+           m_last_flops > refresh_flop_growth * m_ordering_flops;
   }
 
-  /// a new ordering for the pattern of the last factorized matrix (nested dissection); reads
-  /// only that pattern, so that it may run beside `solve()`. Empty without CHOLMOD.
+  /// a new ordering for the pattern of the last analyzed matrix (nested dissection); reads only
+  /// that pattern, so that it may run beside `factorize_analyzed()` and `solve()`. Empty
+  /// without CHOLMOD.
   Ordering compute_ordering() const {
     Ordering o;
 #ifdef CGAL_CIT_USE_CHOLMOD
-    if(!m_ok)
+    if(!m_analyzed)
       return o;
     cholmod_common common;
     start(common);
@@ -202,10 +231,11 @@ private:
   Sparse m_lower;
 #else
   Eigen::SimplicialLDLT<Sparse> m_simplicial;
+  Sparse m_pending; // analyzed, not yet factorized
 #endif
   std::vector<int> m_ordering;
   double m_ordering_flops = 0, m_last_flops = 0;
-  bool m_ok = false;
+  bool m_ok = false, m_analyzed = false;
   int m_computed = 0, m_kept = 0;
 };
 
