@@ -12,7 +12,8 @@
 // the flops it cost on the matrix it was computed for; then a new ordering is computed (nested
 // dissection by METIS, AMD where CHOLMOD has no METIS). The ordering is part of the optimizer's
 // state (a resumed run must factorize in the same order to give the same steps), hence its
-// accessors.
+// accessors. `analyze()` and `factorize_analyzed()` split `factorize()`, so that a new ordering
+// can be computed for the analyzed pattern beside the numeric factorization.
 //
 // With SuiteSparse (CGAL_CIT_USE_CHOLMOD) this is CHOLMOD's supernodal LL^T; without it,
 // Eigen's SimplicialLDLT with its own AMD ordering at every matrix (no ordering is kept).
