@@ -1432,16 +1432,19 @@ public:
       q.pop_front();
       queued[e] = 0;
       const int eB = partner_edge(0, e);
-      if(eB == null_index || !flippable(0, e) || !flippable(1, eB))
+      // (two distinct faces per side, for the diamond layouts)
+      if(eB == null_index || T(0).face(2 * e) == T(0).face(2 * e + 1) ||
+         T(1).face(2 * eB) == T(1).face(2 * eB + 1))
         continue;
-      // flip when the smallest angle of the four triangles grows (its cosine shrinks)
+      // flip when the smallest angle of the four triangles grows (its cosine shrinks) and the
+      // edge is flippable on both sides (tested last: most edges do not improve)
       const double before = std::max({min_angle_cosine_of(T(0), T(0).face(2 * e)),
                                       min_angle_cosine_of(T(0), T(0).face(2 * e + 1)),
                                       min_angle_cosine_of(T(1), T(1).face(2 * eB)),
                                       min_angle_cosine_of(T(1), T(1).face(2 * eB + 1))});
       const double after =
           std::max(min_angle_cosine_after_flip(0, e), min_angle_cosine_after_flip(1, eB));
-      if(!(after < before))
+      if(!(after < before) || !flippable(0, e) || !flippable(1, eB))
         continue;
       do_flip(0, e);
       do_flip(1, eB);
