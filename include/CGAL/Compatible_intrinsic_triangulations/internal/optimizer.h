@@ -767,13 +767,17 @@ private:
     double slope = 0;
     bool ok = false;
     Build_slots* slots = nullptr; // shared by the searches of a step run in parallel
+    // never take a second slot: the build runs beside another one started at the same time
+    // (two builds on one thread each finish sooner than the same two one after the other on
+    // two threads each)
+    bool one_slot = false;
   };
 
   // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible)
   double trial(Search& w, const Images& x, double s) const {
     // a slot for the build, and a second one if free (the build then processes the two models
     // at once where it can: the result is the same)
-    const Slot_holder slot(w.slots, true);
+    const Slot_holder slot(w.slots, !w.one_slot);
     Images y;
     if(!displace(x, w.d, s, y))
       return std::numeric_limits<double>::infinity();
@@ -1176,6 +1180,9 @@ private:
       Search& w = searches[q];
       if(!usable[q])
         return;
+      // the builds of the usable weights start together
+      w.one_slot = std::count_if(others.begin(), others.end(),
+                                 [&](std::size_t o) { return usable[o] != 0; }) > 1;
       const double m = max_tangent_length(w.d);
       const double s = reference.s;
       const double E = trial(w, x, s);
