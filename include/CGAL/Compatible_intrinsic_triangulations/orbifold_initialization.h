@@ -526,7 +526,187 @@ public:
   }
 };
 
-// Computes the orbifold Tutte embedding of `m` with cones `cones` (mesh vertices, seam order).
+// Cut paths from each cone to the next (seam order), each avoiding the earlier paths and the
+// other cones, as mesh edges (vertex pairs). Returns an empty string or an error message.
+inline std::string
+cut_paths(const Smesh& sm, const std::vector<int>& cones, std::vector<std::pair<int, int>>& seam) {
+  std::vector<char> blocked(num_vertices(sm), 0);
+  for(int c : cones)
+    blocked[std::size_t(c)] = 1;
+  seam.clear();
+  for(std::size_t i = 0; i + 1 < cones.size(); ++i) {
+    const std::vector<int> path = shortest_path(sm, cones[i], cones[i + 1], blocked);
+    if(path.empty())
+      return "no cut path from cone " + std::to_string(cones[i]) + " to cone " +
+             std::to_string(cones[i + 1]) + " avoids the earlier paths and the other cones";
+    for(std::size_t k = 0; k + 1 < path.size(); ++k) {
+      seam.emplace_back(path[k], path[k + 1]);
+      blocked[std::size_t(path[k])] = 1;
+    }
+  }
+  return std::string();
+}
+
+// What one solve of the orbifold system gives beyond the corner uvs: per cone the total angle of
+// its corners and its distinct uv positions (the seam opens it into copies), and the smallest
+// ratio over the faces of a face's share of the embedding's area to its share of the surface's.
+struct Embedding_readout
+{
+  std::vector<double> cone_angle;
+  std::vector<std::vector<std::array<double, 2>>> cone_positions;
+  double min_distortion = 0;
+};
+
+// The relative areas of the faces of `m` (their sum is 1).
+inline std::vector<double> relative_face_areas(const Plain_mesh& m) {
+  const std::size_t nf = m.corners.size();
+  std::vector<double> area(nf, 0.);
+  double total = 0;
+  for(std::size_t f = 0; f < nf; ++f) {
+    const auto& c = m.corners[f];
+    area[f] = std::sqrt(
+        CGAL::squared_area(m.sm.point(Sv(c[0])), m.sm.point(Sv(c[1])), m.sm.point(Sv(c[2]))));
+    total += area[f];
+  }
+  for(double& a : area)
+    a /= total;
+  return area;
+}
+
+// Reads a solved embedding: the corner uvs of every face in `Face_location` order (uv_of gives
+// the uv of corner j of the face's halfedges prev, h, next), the signed uv areas, the flipped,
+// collapsed and usable faces into `e`, the cone angles and positions and the smallest area ratio
+// into `r`.
+template <class Corner_uv>
+void read_embedding(const Plain_mesh& m,
+                    const Corner_uv& uv_of,
+                    const std::vector<double>& surface_share,
+                    const Orbifold_initialization_options& options,
+                    Embedding& e,
+                    Embedding_readout& r) {
+  const std::vector<int>& cones = e.cones;
+  const std::size_t nf = m.corners.size();
+  e.uv.assign(nf, {});
+  e.area.assign(nf, 0.);
+  e.usable.assign(nf, 0);
+  e.flipped = e.collapsed = 0;
+  r.cone_angle.assign(cones.size(), 0.);
+  r.cone_positions.assign(cones.size(), {});
+  double total_area = 0;
+  for(std::size_t f = 0; f < nf; ++f) {
+    for(int j = 0; j < 3; ++j) {
+      int tv = -1;
+      const P2 p = uv_of(f, j, tv);
+      for(int k = 0; k < 3; ++k)
+        if(m.corners[f][std::size_t(k)] == tv)
+          e.uv[f][std::size_t(k)] = {{p.x(), p.y()}};
+    }
+    const auto& t = e.uv[f];
+    const CGAL::Orientation o =
+        CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
+    const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
+                            (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
+    e.area[f] = o == CGAL::COLLINEAR ? 0. : a;
+    total_area += std::abs(e.area[f]);
+    for(int k = 0; k < 3; ++k)
+      for(std::size_t i = 0; i < cones.size(); ++i)
+        if(m.corners[f][std::size_t(k)] == cones[i]) {
+          const auto& p = t[std::size_t(k)];
+          const auto& q = t[std::size_t((k + 1) % 3)];
+          const auto& s = t[std::size_t((k + 2) % 3)];
+          const double ux = q[0] - p[0], uy = q[1] - p[1], vx = s[0] - p[0], vy = s[1] - p[1];
+          r.cone_angle[i] += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+          bool known = false;
+          for(const auto& c : r.cone_positions[i])
+            known = known || (std::abs(c[0] - p[0]) < 1e-12 && std::abs(c[1] - p[1]) < 1e-12);
+          if(!known)
+            r.cone_positions[i].push_back(p);
+        }
+  }
+  const double mean_area = total_area / double(nf);
+  e.min_area_ratio = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < nf; ++f) {
+    // a flipped triangle below the collapse threshold is a collapsed one (rounding)
+    const double ratio = std::abs(e.area[f]) / mean_area;
+    e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
+    if(ratio < options.collapsed_relative_area)
+      ++e.collapsed;
+    else if(e.area[f] < 0)
+      ++e.flipped;
+    e.usable[f] = e.area[f] > 0;
+  }
+  // distortion: a face's share of the embedding's area over its share of the surface's
+  r.min_distortion = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < nf; ++f)
+    if(surface_share[f] > 0)
+      r.min_distortion = (std::min)(
+          r.min_distortion, e.area[f] > 0 ? (e.area[f] / total_area) / surface_share[f] : 0.);
+}
+
+// Lowers the conductivity where the embedding shrinks the surface: a harmonic map shrinks a
+// protrusion without a cone exponentially along it, and a conductivity decreasing along the
+// protrusion slows that decay. Each vertex's conductivity is multiplied by its area ratio
+// (embedding over surface, both relative to their totals; geometric mean over its faces) below
+// 1e-2, at most by 1e-16 per update (and kept above 1e-150). The solver divides each row by its
+// diagonal, so that the rows of small conductivity are solved as accurately.
+inline void update_conductivities(const Plain_mesh& m,
+                                  const Embedding& e,
+                                  const std::vector<double>& surface_share,
+                                  std::vector<double>& conductivity) {
+  double total_area = 0;
+  for(double a : e.area)
+    total_area += std::abs(a);
+  std::vector<double> log_ratio(conductivity.size(), 0.);
+  std::vector<int> count(conductivity.size(), 0);
+  for(std::size_t f = 0; f < m.corners.size(); ++f) {
+    const double r =
+        surface_share[f] > 0 && e.area[f] > 0 ? (e.area[f] / total_area) / surface_share[f] : 1e-30;
+    for(int v : m.corners[f]) {
+      log_ratio[std::size_t(v)] += std::log(r);
+      ++count[std::size_t(v)];
+    }
+  }
+  for(std::size_t v = 0; v < conductivity.size(); ++v)
+    if(count[v] > 0) {
+      const double r = std::exp(log_ratio[v] / count[v]) / 1e-2;
+      conductivity[v] = (std::max)(1e-150, conductivity[v] * (std::max)(1e-16, (std::min)(1., r)));
+    }
+}
+
+// The tiles of the orbifold tiling around the base disk: the disk, its copies rotated about the
+// cone positions (by the cone's order), and their copies (depth 2).
+inline void build_tiles(const Embedding_readout& r, Embedding& e) {
+  const double two_pi = 2 * 3.14159265358979323846;
+  std::vector<Motion> generators;
+  for(std::size_t i = 0; i < r.cone_angle.size(); ++i) {
+    const int order = int(std::lround(two_pi / r.cone_angle[i]));
+    if(order < 2)
+      continue;
+    for(const auto& p : r.cone_positions[i])
+      for(int k = 1; k < order; ++k)
+        generators.push_back(Motion::rotation_about(p[0], p[1], k * two_pi / order));
+  }
+  e.tiles.assign(1, Motion());
+  std::size_t begin = 0;
+  for(int depth = 0; depth < 2; ++depth) {
+    const std::size_t end = e.tiles.size();
+    for(std::size_t i = begin; i < end; ++i)
+      for(const Motion& g0 : generators) {
+        const Motion g = e.tiles[i].compose(g0);
+        bool known = false;
+        for(const Motion& t : e.tiles)
+          known = known || t.same(g);
+        if(!known)
+          e.tiles.push_back(g);
+      }
+    begin = end;
+  }
+}
+
+// Computes the orbifold Tutte embedding of `m` with cones `cones` (mesh vertices, seam order):
+// the mesh is cut along paths between consecutive cones, CGAL's orbifold Tutte parameterizer
+// solves the seam mesh, and while the embedding has collapsed triangles or shrinks a face too
+// much the conductivities are updated and it is solved again (the best embedding is kept).
 // Returns an empty string or an error message; `status` gets the error kind.
 inline std::string embed(const Plain_mesh& m,
                          const std::vector<int>& cones,
@@ -538,21 +718,12 @@ inline std::string embed(const Plain_mesh& m,
   e = Embedding();
   e.mesh = &m;
   e.cones = cones;
-  // cut paths: each avoids the earlier paths and the other cones
-  std::vector<char> blocked(num_vertices(sm), 0);
-  for(int c : cones)
-    blocked[std::size_t(c)] = 1;
   std::vector<std::pair<int, int>> seam;
-  for(std::size_t i = 0; i + 1 < cones.size(); ++i) {
-    const std::vector<int> path = shortest_path(sm, cones[i], cones[i + 1], blocked);
-    if(path.empty()) {
+  {
+    const std::string error = cut_paths(sm, cones, seam);
+    if(!error.empty()) {
       status = ORBIFOLD_NO_SEAM;
-      return "no cut path from cone " + std::to_string(cones[i]) + " to cone " +
-             std::to_string(cones[i + 1]) + " avoids the earlier paths and the other cones";
-    }
-    for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-      seam.emplace_back(path[k], path[k + 1]);
-      blocked[std::size_t(path[k])] = 1;
+      return error;
     }
   }
 
@@ -587,16 +758,15 @@ inline std::string embed(const Plain_mesh& m,
   for(vertex_descriptor vd : vertices(mesh))
     indices.emplace(vd, int(indices.size()));
   boost::associative_property_map<std::map<vertex_descriptor, int>> vimap(indices);
+  auto mesh_vertex = [&](vertex_descriptor vd) { return int(std::size_t(target(vd.hd.tmhd, sm))); };
 
   std::map<vertex_descriptor, SMP::Cone_type> cmap;
-  for(vertex_descriptor vd : vertices(mesh)) {
-    const int tv = int(std::size_t(target(vd.hd.tmhd, sm)));
+  for(vertex_descriptor vd : vertices(mesh))
     for(std::size_t i = 0; i < cones.size(); ++i)
-      if(tv == cones[i])
+      if(mesh_vertex(vd) == cones[i])
         cmap.emplace(vd, i == 0                  ? SMP::First_unique_cone
                          : i + 1 == cones.size() ? SMP::Second_unique_cone
                                                  : SMP::Duplicated_cone);
-  }
   if(cmap.size() != 2 * cones.size() - 2) {
     status = ORBIFOLD_NO_SEAM;
     return "the seam does not open the cones as expected (" + std::to_string(cmap.size()) +
@@ -613,27 +783,25 @@ inline std::string embed(const Plain_mesh& m,
       bhd = h;
       break;
     }
-  const std::size_t nf = m.corners.size();
-  std::vector<double> area_3(nf, 0.);
-  double total_area_3 = 0;
-  for(std::size_t f = 0; f < nf; ++f) {
-    const auto& c = m.corners[f];
-    area_3[f] =
-        std::sqrt(CGAL::squared_area(sm.point(Sv(c[0])), sm.point(Sv(c[1])), sm.point(Sv(c[2]))));
-    total_area_3 += area_3[f];
-  }
+  // corner j of face f: the targets of the halfedges prev, h, next of the seam-mesh face
+  auto corner_uv = [&](std::size_t f, int j, int& vertex) {
+    const halfedge_descriptor h0 = halfedge(Sf(static_cast<Smesh::size_type>(f)), mesh);
+    const halfedge_descriptor hs[3] = {prev(h0, mesh), h0, next(h0, mesh)};
+    const vertex_descriptor vd = target(hs[j], mesh);
+    vertex = mesh_vertex(vd);
+    return uv_store.at(vd);
+  };
+  const std::vector<double> surface_share = relative_face_areas(m);
   // conductivity per mesh vertex, and per seam-mesh vertex index for the solver
   std::vector<double> conductivity(num_vertices(sm), 1.), conductivity_index(indices.size(), 1.);
-  std::vector<double> cone_angle;
-  std::vector<std::vector<std::array<double, 2>>> cone_positions;
+  Embedding_readout readout;
   std::vector<double> best_conductivity;
   double best_score = 0;
   std::size_t best_iteration = 0;
   bool final_pass = false;
   for(std::size_t iteration = 0;; ++iteration) {
     for(const auto& vi : indices)
-      conductivity_index[std::size_t(vi.second)] =
-          conductivity[std::size_t(target(vi.first.hd.tmhd, sm))];
+      conductivity_index[std::size_t(vi.second)] = conductivity[std::size_t(mesh_vertex(vi.first))];
     SMP::Error_code ec;
     {
       Conductivity_scope scope(iteration == 0 ? nullptr : &conductivity_index);
@@ -649,68 +817,7 @@ inline std::string embed(const Plain_mesh& m,
       final_pass = true;
       continue;
     }
-
-    // corner uvs in Face_location order
-    e.uv.assign(nf, {});
-    e.area.assign(nf, 0.);
-    e.usable.assign(nf, 0);
-    e.flipped = e.collapsed = 0;
-    cone_angle.assign(cones.size(), 0.);
-    cone_positions.assign(cones.size(), {});
-    double total_area = 0;
-    for(std::size_t f = 0; f < nf; ++f) {
-      const Sf sf(static_cast<Smesh::size_type>(f));
-      const halfedge_descriptor h0 = halfedge(sf, mesh);
-      const halfedge_descriptor hs[3] = {prev(h0, mesh), h0, next(h0, mesh)};
-      for(int j = 0; j < 3; ++j) {
-        const vertex_descriptor vd = target(hs[j], mesh);
-        const int tv = int(std::size_t(target(vd.hd.tmhd, sm)));
-        const P2& p = uv_store.at(vd);
-        for(int k = 0; k < 3; ++k)
-          if(m.corners[f][std::size_t(k)] == tv)
-            e.uv[f][std::size_t(k)] = {{p.x(), p.y()}};
-      }
-      const auto& t = e.uv[f];
-      const CGAL::Orientation o =
-          CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
-      const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
-                              (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
-      e.area[f] = o == CGAL::COLLINEAR ? 0. : a;
-      total_area += std::abs(e.area[f]);
-      for(int k = 0; k < 3; ++k)
-        for(std::size_t i = 0; i < cones.size(); ++i)
-          if(m.corners[f][std::size_t(k)] == cones[i]) {
-            const auto& p = t[std::size_t(k)];
-            const auto& q = t[std::size_t((k + 1) % 3)];
-            const auto& r = t[std::size_t((k + 2) % 3)];
-            const double ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0], vy = r[1] - p[1];
-            cone_angle[i] += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
-            bool known = false;
-            for(const auto& c : cone_positions[i])
-              known = known || (std::abs(c[0] - p[0]) < 1e-12 && std::abs(c[1] - p[1]) < 1e-12);
-            if(!known)
-              cone_positions[i].push_back(p);
-          }
-    }
-    const double mean_area = total_area / double(nf);
-    e.min_area_ratio = std::numeric_limits<double>::infinity();
-    for(std::size_t f = 0; f < nf; ++f) {
-      // a flipped triangle below the collapse threshold is a collapsed one (rounding)
-      const double ratio = std::abs(e.area[f]) / mean_area;
-      e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
-      if(ratio < options.collapsed_relative_area)
-        ++e.collapsed;
-      else if(e.area[f] < 0)
-        ++e.flipped;
-      e.usable[f] = e.area[f] > 0;
-    }
-    // distortion: a face's share of the embedding's area over its share of the surface's
-    double min_distortion = std::numeric_limits<double>::infinity();
-    for(std::size_t f = 0; f < nf; ++f)
-      if(area_3[f] > 0)
-        min_distortion =
-            (std::min)(min_distortion,
-                       e.area[f] > 0 ? (e.area[f] / total_area) / (area_3[f] / total_area_3) : 0.);
+    read_embedding(m, corner_uv, surface_share, options, e, readout);
     if(iteration == 0)
       e.collapsed_before_reweighting = e.collapsed;
     if(final_pass)
@@ -720,13 +827,13 @@ inline std::string embed(const Plain_mesh& m,
     // one (collapse-free, then the largest smallest ratio) is kept. (A flipped triangle during
     // the updates is a collapsed one that rounding turned over: it is treated as collapsed.)
     const bool clean = e.collapsed == 0 && e.flipped <= options.max_flipped_triangles;
-    const double score = clean ? min_distortion : -double(e.collapsed + e.flipped);
+    const double score = clean ? readout.min_distortion : -double(e.collapsed + e.flipped);
     if(iteration == 0 || score > best_score) {
       best_score = score;
       best_conductivity = conductivity;
       best_iteration = iteration;
     }
-    const bool done = clean && min_distortion >= options.reweighting_target_area_ratio;
+    const bool done = clean && readout.min_distortion >= options.reweighting_target_area_ratio;
     if(done || iteration >= options.max_reweighting_iterations || iteration >= best_iteration + 2) {
       if(best_iteration == iteration)
         break;
@@ -735,31 +842,7 @@ inline std::string embed(const Plain_mesh& m,
       final_pass = true;
       continue;
     }
-    // Lower the conductivity where the embedding shrinks the surface: a harmonic map shrinks a
-    // protrusion without a cone exponentially along it, and a conductivity decreasing along the
-    // protrusion slows that decay. Each vertex's conductivity is multiplied by its area ratio
-    // (embedding over surface, both relative to their totals; geometric mean over its faces)
-    // below 1e-2, at most by 1e-16 per update (and kept above 1e-150). The solver divides each
-    // row by its diagonal, so that the rows of small conductivity are solved as accurately.
-    {
-      std::vector<double> log_ratio(num_vertices(sm), 0.);
-      std::vector<int> count(num_vertices(sm), 0);
-      for(std::size_t f = 0; f < nf; ++f) {
-        const double r = area_3[f] > 0 && e.area[f] > 0
-                             ? (e.area[f] / total_area) / (area_3[f] / total_area_3)
-                             : 1e-30;
-        for(int v : m.corners[f]) {
-          log_ratio[std::size_t(v)] += std::log(r);
-          ++count[std::size_t(v)];
-        }
-      }
-      for(std::size_t v = 0; v < conductivity.size(); ++v)
-        if(count[v] > 0) {
-          const double r = std::exp(log_ratio[v] / count[v]) / 1e-2;
-          conductivity[v] =
-              (std::max)(1e-150, conductivity[v] * (std::max)(1e-16, (std::min)(1., r)));
-        }
-    }
+    update_conductivities(m, e, surface_share, conductivity);
     ++e.reweighting_iterations;
   }
   if(e.flipped > options.max_flipped_triangles) {
@@ -767,33 +850,7 @@ inline std::string embed(const Plain_mesh& m,
     return "the embedding folds: " + std::to_string(e.flipped) + " flipped triangles (at most " +
            std::to_string(options.max_flipped_triangles) + " accepted)";
   }
-
-  // tiles: the base disk, its copies rotated about the cones, and their copies (depth 2)
-  const double two_pi = 2 * 3.14159265358979323846;
-  std::vector<Motion> generators;
-  for(std::size_t i = 0; i < cones.size(); ++i) {
-    const int order = int(std::lround(two_pi / cone_angle[i]));
-    if(order < 2)
-      continue;
-    for(const auto& p : cone_positions[i])
-      for(int k = 1; k < order; ++k)
-        generators.push_back(Motion::rotation_about(p[0], p[1], k * two_pi / order));
-  }
-  e.tiles.assign(1, Motion());
-  std::size_t begin = 0;
-  for(int depth = 0; depth < 2; ++depth) {
-    const std::size_t end = e.tiles.size();
-    for(std::size_t i = begin; i < end; ++i)
-      for(const Motion& r : generators) {
-        const Motion g = e.tiles[i].compose(r);
-        bool known = false;
-        for(const Motion& t : e.tiles)
-          known = known || t.same(g);
-        if(!known)
-          e.tiles.push_back(g);
-      }
-    begin = end;
-  }
+  build_tiles(readout, e);
   e.build_grid();
   status = ORBIFOLD_OK;
   return std::string();
