@@ -40,7 +40,7 @@ struct Initialization_statistics
   double seconds_merge_patterns = 0; ///< matching and collapsing merge patterns
   double seconds_convexify = 0;      ///< convexification of concave patches
   double seconds_split = 0;          ///< splitting merged vertices
-  double seconds_min_angle = 0;      ///< max-min-angle flips
+  double seconds_min_angle = 0;      ///< max-min-angle flips (and the energy flips)
   double seconds_total = 0;          ///< the whole `initialize()`
 };
 
