@@ -31,7 +31,9 @@ struct Optimization_step
 
 /// \ingroup PkgCITRef
 /// holds the knobs of `Compatible_intrinsic_triangulation_3::optimize()` (paper Sec. 6). The
-/// defaults are those of the reference implementation except `initial_laplacian_weight`.
+/// defaults are those of the reference implementation except `initial_laplacian_weight`,
+/// `search_every_laplacian_weight` and `final_energy_flip_margin` (the reference has no energy
+/// flips); 1e9, true and -1 give its behaviour.
 struct Optimization_settings
 {
   /// the largest number of accepted steps; negative: until converged
