@@ -1408,101 +1408,88 @@ public:
     const std::array<int, 3> h = t.face_halfedges(f);
     return min_angle_cosine(t.length(h[0]), t.length(h[1]), t.length(h[2]));
   }
+  /// length of the other diagonal of the diamond of e: the edge a flip of e would create
+  double flipped_diagonal(int side, int e) const {
+    Vec2 i, j, k, l;
+    tri[side].diamond_layout(e, i, j, k, l);
+    return std::sqrt(dot(k - l, k - l));
+  }
   /// cosine of the smallest corner angle of the two triangles of the diamond of e after a flip
   double min_angle_cosine_after_flip(int side, int e) const {
     const Triangulation& t = T(side);
-    Vec2 i, j, k, l;
-    tri[side].diamond_layout(e, i, j, k, l);
-    const double diagonal = std::sqrt(dot(k - l, k - l));
+    const double diagonal = flipped_diagonal(side, e);
     const int h = 2 * e, g = 2 * e + 1;
     return std::max(min_angle_cosine(diagonal, t.length(t.prev(g)), t.length(t.next(h))),
                     min_angle_cosine(diagonal, t.length(t.prev(h)), t.length(t.next(g))));
   }
-  void flip_to_maximize_min_angle() {
-    const int ne = T(0).edges_capacity();
+  /// flips pairs of corresponding edges, from a queue that starts with every edge of side 0:
+  /// edge e and its partner eB, both with two distinct faces (for the diamond layouts), are
+  /// flipped when `improves(e, eB)` and both are flippable (tested last: most edges do not
+  /// improve); the four outer edges of a flipped diamond are queued again. Returns the flips.
+  template <class Improves>
+  long flip_pairs_while(const Improves& improves) {
+    const Triangulation& t = T(0);
+    const int ne = t.edges_capacity();
     std::vector<char> queued(ne, 1);
     std::deque<int> q;
     for(int e = 0; e < ne; ++e)
-      if(T(0).edge_alive(e))
+      if(t.edge_alive(e))
         q.push_back(e);
       else
         queued[e] = 0;
+    long flips = 0;
     while(!q.empty()) {
       const int e = q.front();
       q.pop_front();
       queued[e] = 0;
       const int eB = partner_edge(0, e);
-      // (two distinct faces per side, for the diamond layouts)
-      if(eB == null_index || T(0).face(2 * e) == T(0).face(2 * e + 1) ||
+      if(eB == null_index || t.face(2 * e) == t.face(2 * e + 1) ||
          T(1).face(2 * eB) == T(1).face(2 * eB + 1))
         continue;
-      // flip when the smallest angle of the four triangles grows (its cosine shrinks) and the
-      // edge is flippable on both sides (tested last: most edges do not improve)
-      const double before = std::max({min_angle_cosine_of(T(0), T(0).face(2 * e)),
-                                      min_angle_cosine_of(T(0), T(0).face(2 * e + 1)),
-                                      min_angle_cosine_of(T(1), T(1).face(2 * eB)),
-                                      min_angle_cosine_of(T(1), T(1).face(2 * eB + 1))});
-      const double after =
-          std::max(min_angle_cosine_after_flip(0, e), min_angle_cosine_after_flip(1, eB));
-      if(!(after < before) || !flippable(0, e) || !flippable(1, eB))
+      if(!improves(e, eB) || !flippable(0, e) || !flippable(1, eB))
         continue;
       do_flip(0, e);
       do_flip(1, eB);
-      ++stats.min_angle_flips;
-      const Triangulation& t = T(0);
+      ++flips;
       for(int g : {t.next(2 * e), t.prev(2 * e), t.next(2 * e + 1), t.prev(2 * e + 1)})
         if(!queued[g >> 1]) {
           queued[g >> 1] = 1;
           q.push_back(g >> 1);
         }
     }
+    return flips;
+  }
+  /// flips pairs while the smallest angle of their four triangles grows (its cosine shrinks)
+  void flip_to_maximize_min_angle() {
+    stats.min_angle_flips += flip_pairs_while([&](int e, int eB) {
+      const double before = std::max({min_angle_cosine_of(T(0), T(0).face(2 * e)),
+                                      min_angle_cosine_of(T(0), T(0).face(2 * e + 1)),
+                                      min_angle_cosine_of(T(1), T(1).face(2 * eB)),
+                                      min_angle_cosine_of(T(1), T(1).face(2 * eB + 1))});
+      const double after =
+          std::max(min_angle_cosine_after_flip(0, e), min_angle_cosine_after_flip(1, eB));
+      return after < before;
+    });
   }
 
-  /// flips corresponding edges, both flippable, while the flip lowers the symmetric Dirichlet
-  /// energy of the two faces of the diamond by more than a relative `margin`; each flip lowers
-  /// the total energy, so the pass ends
+  /// flips pairs while a flip lowers the symmetric Dirichlet energy of the two faces of the
+  /// diamond by more than a relative `margin`; each flip lowers the total energy, so the pass
+  /// ends
   void flip_to_lower_energy(double margin) {
-    const int ne = T(0).edges_capacity();
-    std::vector<char> queued(ne, 1);
-    std::deque<int> q;
-    for(int e = 0; e < ne; ++e)
-      if(T(0).edge_alive(e))
-        q.push_back(e);
-      else
-        queued[e] = 0;
     const Triangulation& A = T(0);
     const Triangulation& B = T(1);
-    while(!q.empty()) {
-      const int e = q.front();
-      q.pop_front();
-      queued[e] = 0;
-      const int eB = partner_edge(0, e);
-      if(eB == null_index || !flippable(0, e) || !flippable(1, eB))
-        continue;
+    stats.energy_flips += flip_pairs_while([&](int e, int eB) {
       const int h = 2 * e, g = h ^ 1;
       const int hB = partner_halfedge(0, h), gB = hB ^ 1;
       const double before = face_energy(A, h, B, hB) + face_energy(A, g, B, gB);
-      Vec2 i, j, k, l;
-      tri[0].diamond_layout(e, i, j, k, l);
-      const double dA = std::sqrt(dot(k - l, k - l));
-      tri[1].diamond_layout(eB, i, j, k, l);
-      const double dB = std::sqrt(dot(k - l, k - l));
+      const double dA = flipped_diagonal(0, e), dB = flipped_diagonal(1, eB);
       // the faces after the flip, corners in corresponding order: (l, j, k) and (k, i, l)
       const double after = lengths_energy(dA, A.length(A.prev(g)), A.length(A.next(h)), dB,
                                           B.length(B.prev(gB)), B.length(B.next(hB))) +
                            lengths_energy(dA, A.length(A.prev(h)), A.length(A.next(g)), dB,
                                           B.length(B.prev(hB)), B.length(B.next(gB)));
-      if(!(after < before * (1 - margin)))
-        continue;
-      do_flip(0, e);
-      do_flip(1, eB);
-      ++stats.energy_flips;
-      for(int f : {A.next(h), A.prev(h), A.next(g), A.prev(g)})
-        if(!queued[f >> 1]) {
-          queued[f >> 1] = 1;
-          q.push_back(f >> 1);
-        }
-    }
+      return after < before * (1 - margin);
+    });
   }
 
   // ------------------------------------------------------------------ orientation

@@ -1180,9 +1180,6 @@ private:
       Search& w = searches[q];
       if(!usable[q])
         return;
-      // the builds of the usable weights start together
-      w.one_slot = std::count_if(others.begin(), others.end(),
-                                 [&](std::size_t o) { return usable[o] != 0; }) > 1;
       const double m = max_tangent_length(w.d);
       const double s = reference.s;
       const double E = trial(w, x, s);
@@ -1249,10 +1246,16 @@ private:
       // keep the search's first builds on one thread)
       run_beside(
           m_set.threads > 1, [&] { run_search(middle); }, [&] { other_directions(); });
-      if(searches[middle].ok)
+      if(searches[middle].ok) {
+        // the builds of the usable weights start together
+        const bool side_by_side = std::count_if(others.begin(), others.end(),
+                                                [&](std::size_t o) { return usable[o] != 0; }) > 1;
+        for(std::size_t q : others)
+          searches[q].one_slot = side_by_side;
         run_all(others, [&](std::size_t q) { run_at_step(q, searches[middle]); });
-      else // no step along the current weight's direction: full searches for the others
+      } else { // no step along the current weight's direction: full searches for the others
         run_all(others, run_search);
+      }
     }
     m_stage_seconds[2] += seconds_since(t);
     int best = -1;
