@@ -12,8 +12,6 @@
 #include "render_png.h"
 #endif
 
-#include "cit_with_cone_retries.h"
-
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
@@ -21,6 +19,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 #include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
@@ -1401,21 +1400,14 @@ Run_result run_pair(const Pair_inputs& in,
     oo.cones = opt.cones;
     Image_map init_ab = a.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
     Image_map init_ba = b.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
-    CIT::Orbifold_initialization_result r =
-        CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, init_ab, init_ba, oo);
-    // automatic cones: if no CIT can be built from the best subset's images, the next subsets
-    // are tried in order of preference
-    std::size_t cone_retries = 0;
-    double retry_seconds = 0;
-    if(r.ok && r.cones_chosen_automatically) {
-      const auto t_retry = Clock::now();
-      Cit probe(a, b);
-      CIT::Initialization_options probe_options;
-      probe_options.fix_anchors = true;
-      cit_examples::build_cit_trying_cone_subsets(probe, a, b, la.indices, lb.indices, init_ab,
-                                                  init_ba, oo, probe_options, r, cone_retries);
-      retry_seconds = seconds_since(t_retry);
-    }
+    // the images and a probe CIT: if no CIT can be built from the images, they are computed
+    // again with fewer conductivity updates, then (automatic cones) with the next cone subsets
+    Cit probe(a, b);
+    CIT::Initialization_options probe_options;
+    probe_options.fix_anchors = true;
+    const CIT::Landmark_initialization_result lr = CIT::initialize_from_landmarks(
+        probe, a, b, la.indices, lb.indices, init_ab, init_ba, oo, probe_options);
+    const CIT::Orbifold_initialization_result& r = lr.orbifold;
     Json& ij = report["initialization"];
     ij = Json::object();
     ij["status"] = r.ok ? "ok" : "failed";
@@ -1434,8 +1426,11 @@ Run_result run_pair(const Pair_inputs& in,
     ij["cone_vertices_b"] = cvb;
     ij["cones_chosen_automatically"] = r.cones_chosen_automatically;
     ij["cone_trials"] = r.cone_trials;
-    ij["cone_retries"] = cone_retries; // subsets tried after a failed CIT build
-    ij["retry_seconds"] = retry_seconds;
+    ij["cone_retries"] = lr.cone_retries;                   // subsets tried after failed CIT builds
+    ij["reweighting_fallbacks"] = lr.reweighting_fallbacks; // images with fewer updates
+    ij["reweighting_target_area_ratio"] = lr.reweighting_target_area_ratio; // of the images used
+    ij["cit_builds"] = lr.cit_builds; // probe builds, until one succeeded
+    ij["total_seconds"] = lr.seconds; // all image computations and probe builds
     ij["flipped_triangles"]["a"] = r.flipped_triangles[0];
     ij["flipped_triangles"]["b"] = r.flipped_triangles[1];
     ij["collapsed_triangles"]["a"] = r.collapsed_triangles[0];
@@ -1473,9 +1468,17 @@ Run_result run_pair(const Pair_inputs& in,
                 << "/" << r.reweighting_iterations[1] << "), landmark error mean "
                 << fixed(r.landmark_error_mean, 4) << " max " << fixed(r.landmark_error_max, 4)
                 << ", " << fixed(r.seconds, 2) << " s\n";
-      if(cone_retries > 0)
-        std::cout << prefix << "the CIT did not build from the images of the preferred cones: "
-                  << cone_retries << " more subset(s) tried, " << fixed(retry_seconds, 2) << " s\n";
+      if(lr.cit_builds > 1) {
+        std::ostringstream target;
+        target << lr.reweighting_target_area_ratio;
+        std::cout << prefix
+                  << "the CIT did not build from the first images: " << lr.reweighting_fallbacks
+                  << " recomputation(s) with fewer conductivity updates, " << lr.cone_retries
+                  << " more cone subset(s); "
+                  << (lr.ok() ? "built with reweighting target " + target.str()
+                              : std::string("none built"))
+                  << ", " << fixed(lr.seconds, 2) << " s in all\n";
+      }
       if(r.collapsed_triangles[0] + r.collapsed_triangles[1] > 0)
         std::cout << prefix
                   << "warning: collapsed embedding triangles (a protrusion without a cone "

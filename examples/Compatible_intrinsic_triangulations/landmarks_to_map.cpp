@@ -13,11 +13,11 @@
 // 3. gives B a spherical texture atlas and carries it onto A through the overlay:
 //    OUT/B_on_A.obj + B_on_A.mtl + checker.png, and OUT/B_checker_on_A.png (left B, right A).
 
-#include "cit_with_cone_retries.h"
 #include "texture_on_overlay.h" // first: it compiles the stb implementations (render_png.h)
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
+#include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 #include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
 
@@ -64,22 +64,21 @@ int main(int argc, char** argv) {
 
   auto a_to_b = a.add_property_map<V, Face_location>("v:image").first;
   auto b_to_a = b.add_property_map<V, Face_location>("v:image").first;
+  // ---- the orbifold images and the CIT, with the cones as anchors (they map exactly onto each
+  // other); if the CIT cannot be built from the images, they are computed again with fewer
+  // conductivity updates, then with the next cone subsets
   CIT::Orbifold_initialization_options options; // parallelogram orbifold, mean-value weights
-  CIT::Orbifold_initialization_result r =
-      CIT::compute_orbifold_initial_images(a, b, la.indices, lb.indices, a_to_b, b_to_a, options);
+  Cit cit(a, b);
+  CIT::Initialization_options init;
+  init.fix_anchors = true;
+  const CIT::Landmark_initialization_result lr = CIT::initialize_from_landmarks(
+      cit, a, b, la.indices, lb.indices, a_to_b, b_to_a, options, init);
+  const CIT::Orbifold_initialization_result& r = lr.orbifold;
   if(!r) {
     std::cerr << "orbifold initialization failed: " << r.message << '\n';
     return EXIT_FAILURE;
   }
-
-  // ---- the CIT, with the cones as anchors (they map exactly onto each other); if it cannot be
-  // built from the images of the preferred cones, the next cone subsets are tried
-  Cit cit(a, b);
-  CIT::Initialization_options init;
-  init.fix_anchors = true;
-  std::size_t retries = 0;
-  const CIT::Error_code ec = cit_examples::build_cit_trying_cone_subsets(
-      cit, a, b, la.indices, lb.indices, a_to_b, b_to_a, options, init, r, retries);
+  const CIT::Error_code ec = lr.cit_status;
   std::cout << "cones (landmark positions):";
   for(std::size_t c : r.cones)
     std::cout << ' ' << c;

@@ -329,6 +329,27 @@ elseif(CASE STREQUAL "landmarks")
     endif()
   endif()
 
+elseif(CASE STREQUAL "landmarks_fallback")
+  # 381/385: no CIT builds from the images with the default conductivity updates; cit_map
+  # computes them again with fewer updates, builds the CIT and says so
+  set(shrec "${DATA_DIR}/shrec")
+  if(NOT DEFINED DATA_DIR OR NOT EXISTS "${shrec}/385.off")
+    message(STATUS "SKIPPED: shared data set absent")
+    return()
+  endif()
+  run(0 --mesh-a "${shrec}/381.off" --mesh-b "${shrec}/385.off" --landmarks-a "${shrec}/381.vts"
+      --landmarks-b "${shrec}/385.vts" --cones 0,11,7,9 --steps 0 --out "${dir}/out_fallback")
+  expect_match("${out}" "fewer conductivity updates" "stdout")
+  expect_status("${dir}/out_fallback/report.json" ok)
+  if(NOT CMAKE_VERSION VERSION_LESS 3.19)
+    json_get(fallbacks "${dir}/out_fallback/report.json" initialization reweighting_fallbacks)
+    json_get(builds "${dir}/out_fallback/report.json" initialization cit_builds)
+    math(EXPR expected_builds "${fallbacks} + 1")
+    if(NOT fallbacks GREATER 0 OR NOT builds EQUAL expected_builds)
+      message(FATAL_ERROR "reweighting_fallbacks ${fallbacks}, cit_builds ${builds}")
+    endif()
+  endif()
+
 elseif(CASE STREQUAL "bad_landmarks")
   set(shrec "${DATA_DIR}/shrec")
   if(NOT DEFINED DATA_DIR OR NOT EXISTS "${shrec}/381.off")

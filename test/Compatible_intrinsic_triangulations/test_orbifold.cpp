@@ -4,6 +4,7 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
+#include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 
 #include "test_utils.h"
@@ -50,18 +51,6 @@ std::string write_temp(const std::string& name, const std::string& text) {
       (std::filesystem::temp_directory_path() / ("cit_orbifold_test_" + name)).string();
   std::ofstream(path) << text;
   return path;
-}
-
-// The cones that the automatic choice picks on (381, 382); fixed here so that the other pairs
-// do not pay for the search.
-CIT::Orbifold_initialization_result run(Shrec& a,
-                                        Shrec& b,
-                                        Image_map& ab,
-                                        Image_map& ba,
-                                        const CIT::Orbifold_initialization_options& o) {
-  ab = a.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
-  ba = b.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
-  return CIT::compute_orbifold_initial_images(a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o);
 }
 
 void check_images(const Mesh& src, const Mesh& dst, const Image_map& img) {
@@ -160,6 +149,33 @@ TEST_CASE("invalid inputs give errors", "[orbifold]") {
   const auto ok = call({0, 1, 2, 3}, {0, 1, 2, 3}, o);
   INFO(ok.message);
   CHECK(ok.ok);
+
+  // initialize_from_landmarks: the orbifold errors come through, with no CIT build
+  {
+    Cit cit(a, b);
+    const auto bad = CIT::initialize_from_landmarks(cit, a, b, {0, 1, 2, 1}, {0, 1, 2, 3}, ab, ba);
+    CHECK(!bad.ok());
+    CHECK(bad.orbifold.status == CIT::ORBIFOLD_INVALID_LANDMARKS);
+    CHECK(bad.cit_builds == 0);
+    CHECK(bad.cit_status != CIT::OK);
+    CHECK(!cit.is_compatible());
+  }
+  // and a correct call builds the CIT at once, the cones being anchors
+  {
+    Cit cit(a, b);
+    CIT::Initialization_options io;
+    io.fix_anchors = true;
+    const auto good =
+        CIT::initialize_from_landmarks(cit, a, b, {0, 1, 2, 3}, {0, 1, 2, 3}, ab, ba, o, io);
+    INFO(good.orbifold.message << " " << cit.message());
+    REQUIRE(good.ok());
+    CHECK(good.cit_builds == 1);
+    CHECK(good.reweighting_fallbacks == 0);
+    CHECK(good.cone_retries == 0);
+    CHECK(good.reweighting_target_area_ratio == o.reweighting_target_area_ratio);
+    CHECK(cit.is_valid(ab, ba, &std::cerr));
+    CHECK(good.seconds >= good.orbifold.seconds);
+  }
 }
 
 TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
@@ -171,8 +187,19 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
       return;
     CIT::Orbifold_initialization_options o;
     o.cones = cones;
-    Image_map ab, ba;
-    const auto r = run(a, b, ab, ba, o);
+    Image_map ab = a.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+    Image_map ba = b.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+    // the images and the CIT, with the fallbacks of initialize_from_landmarks
+    const auto t = std::chrono::steady_clock::now();
+    Cit cit(a.mesh, b.mesh);
+    REQUIRE(cit.error_code() == CIT::OK);
+    CIT::Initialization_options io;
+    io.fix_anchors = true;
+    const CIT::Landmark_initialization_result lr = CIT::initialize_from_landmarks(
+        cit, a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o, io);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    const CIT::Orbifold_initialization_result& r = lr.orbifold;
     INFO(pr.first << "-" << pr.second << ": " << r.message);
     REQUIRE(r.ok);
     if(cones.empty()) {
@@ -212,12 +239,15 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
       REQUIRE(O::copy_mesh(b.mesh, get(CGAL::vertex_point, b.mesh), pm[1]).empty());
       O::Embedding emb[2];
       const Shrec* sh[2] = {&a, &b};
+      // the embeddings of the images used (a fallback may have lowered the reweighting target)
+      CIT::Orbifold_initialization_options used = o;
+      used.reweighting_target_area_ratio = lr.reweighting_target_area_ratio;
       for(int s = 0; s < 2; ++s) {
         std::vector<int> c;
         for(std::size_t i : r.cones)
           c.push_back(int(sh[s]->landmarks[i]));
         CIT::Orbifold_initialization_status st;
-        REQUIRE(O::embed(pm[s], c, o, emb[s], st).empty());
+        REQUIRE(O::embed(pm[s], c, used, emb[s], st).empty());
       }
       for(int s = 0; s < 2; ++s) {
         std::vector<std::pair<int, std::array<double, 3>>> img;
@@ -267,25 +297,14 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
       }
     }
 
-    const auto t = std::chrono::steady_clock::now();
-    Cit cit(a.mesh, b.mesh);
-    REQUIRE(cit.error_code() == CIT::OK);
-    CIT::Initialization_options io;
-    io.fix_anchors = true;
-    const CIT::Error_code ec = cit.initialize(ab, ba, io);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-    std::cout << "  CIT: " << CIT::get_error_message(ec) << " " << cit.message() << " (" << seconds
-              << " s)\n";
+    std::cout << "  CIT: " << CIT::get_error_message(lr.cit_status) << " " << cit.message() << " ("
+              << lr.cit_builds << " build(s), " << lr.reweighting_fallbacks
+              << " reweighting fallback(s), reweighting target " << lr.reweighting_target_area_ratio
+              << ", energy " << cit.energy() << ", " << seconds << " s)\n";
     // the conductivity updates remove the collapsed triangles of protrusions without a cone
     CHECK(r.collapsed_triangles[0] + r.collapsed_triangles[1] == 0);
-    if(pr.second != 385) {
-      CHECK(ec == CIT::OK);
-    } else if(ec != CIT::OK) {
-      // known limitation: B's embedding is collapse-free after the updates but a long leg
-      // stays shrunk (smallest area share ~2e-10 of the surface share) and FlipToCompatible
-      // does not resolve the patches there
-      WARN("CIT not built for " << pr.first << "-" << pr.second << ": " << cit.message());
-    }
+    CHECK(lr.ok());
+    CHECK(cit.is_valid(ab, ba, &std::cerr));
+    CHECK(lr.cone_retries == 0); // the preferred cones of the first pair work for all three
   }
 }

@@ -75,6 +75,13 @@ struct Orbifold_initialization_options
   /// the updates stop once no triangle is collapsed and every face's share of the embedding's
   /// area is at least this fraction of its share of the surface's area
   double reweighting_target_area_ratio = 1e-6;
+  /// used by `initialize_from_landmarks()` only: when no CIT can be built from the images, they
+  /// are computed again with each of these values of `reweighting_target_area_ratio` in turn
+  /// (0: the updates stop as soon as no triangle is collapsed). The conductivity updates lower
+  /// the distortion of each embedding, but where a protrusion stays shrunk in one embedding and
+  /// is enlarged in the other, the map between them can get too uneven for the CIT construction;
+  /// fewer updates can then give a map from which it succeeds (SHREC 381 and 385).
+  std::vector<double> fallback_reweighting_target_area_ratios = {0.};
 };
 
 /// \ingroup PkgCITRef

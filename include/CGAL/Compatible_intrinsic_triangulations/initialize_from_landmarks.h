@@ -1,0 +1,138 @@
+// Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// From two closed genus-0 meshes and matching landmarks to a compatible intrinsic triangulation:
+// orbifold initial images, then the CIT, with fallbacks when the CIT cannot be built.
+
+#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INITIALIZE_FROM_LANDMARKS_H
+#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INITIALIZE_FROM_LANDMARKS_H
+
+#include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
+#include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+#include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
+
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Compatible_intrinsic_triangulations {
+
+/// \ingroup PkgCITRef
+/// reports the outcome of `initialize_from_landmarks()`.
+struct Landmark_initialization_result
+{
+  /// the orbifold initialization of the images left in the image maps (the last computed
+  /// successfully); with automatic cones it keeps the automatic choice's fields
+  /// (`cones_chosen_automatically`, `cone_trials`, `cone_subsets_by_preference`)
+  Orbifold_initialization_result orbifold;
+  /// the outcome of the last CIT build (`ERROR_NOT_COMPATIBLE` if none was attempted)
+  Error_code cit_status = ERROR_NOT_COMPATIBLE;
+  /// number of CIT builds attempted
+  std::size_t cit_builds = 0;
+  /// number of cone subsets tried after the first (automatic cones only)
+  std::size_t cone_retries = 0;
+  /// number of image computations with a fallback reweighting target
+  /// (`Orbifold_initialization_options::fallback_reweighting_target_area_ratios`)
+  std::size_t reweighting_fallbacks = 0;
+  /// the `reweighting_target_area_ratio` of the images left in the image maps
+  double reweighting_target_area_ratio = 0;
+  /// wall-clock time of the whole call, in seconds
+  double seconds = 0;
+  /// returns `true` if the images were computed and the CIT was built from them
+  bool ok() const { return orbifold.ok && cit_status == OK; }
+};
+
+/// \ingroup PkgCITRef
+/// computes initial vertex images of two closed genus-0 meshes from matching landmark lists
+/// (`compute_orbifold_initial_images()`) and builds `cit` from them
+/// (`Compatible_intrinsic_triangulation_3::initialize()`).
+///
+/// If no CIT can be built from the images, the images are computed again and the build is
+/// retried, first with the same cones and each value of
+/// `Orbifold_initialization_options::fallback_reweighting_target_area_ratios` in turn, then,
+/// when the cones were chosen automatically, with the next cone subsets in order of preference
+/// (`Orbifold_initialization_result::cone_subsets_by_preference`), each with the reweighting
+/// targets again. The search stops at the first CIT built; the image maps then hold the images
+/// it was built from.
+///
+/// \tparam Cit a `Compatible_intrinsic_triangulation_3` constructed on `a` and `b`
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam ImageMapA, ImageMapB as in `compute_orbifold_initial_images()`, readable as well
+///
+/// \param cit the CIT to build (constructed on `a` and `b`)
+/// \param a, b the meshes (closed, connected, genus 0, triangles)
+/// \param landmarks_a, landmarks_b vertex indices (0-based); entry `i` of both lists correspond
+/// \param a_to_b, b_to_a receive the images
+/// \param options the orbifold options, with the fallback reweighting targets
+/// \param init the CIT construction options (the cones are vertex-to-vertex images, hence
+///   anchors; set `Initialization_options::fix_anchors` to keep them merged)
+template <class Cit, class TriangleMesh, class ImageMapA, class ImageMapB>
+Landmark_initialization_result
+initialize_from_landmarks(Cit& cit,
+                          const TriangleMesh& a,
+                          const TriangleMesh& b,
+                          const std::vector<std::size_t>& landmarks_a,
+                          const std::vector<std::size_t>& landmarks_b,
+                          ImageMapA a_to_b,
+                          ImageMapB b_to_a,
+                          const Orbifold_initialization_options& options = {},
+                          const Initialization_options& init = {}) {
+  typedef std::chrono::steady_clock Clock;
+  const auto t0 = Clock::now();
+  Landmark_initialization_result result;
+  result.orbifold =
+      compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, options);
+  result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;
+  auto finish = [&]() {
+    result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  };
+  if(!result.orbifold.ok)
+    return finish();
+  const Orbifold_initialization_result first = result.orbifold;
+  auto build = [&]() {
+    ++result.cit_builds;
+    result.cit_status = cit.initialize(a_to_b, b_to_a, init);
+    return result.cit_status == OK;
+  };
+  // the cone subsets to try: the first (given or chosen), then, for automatic cones, the others
+  std::vector<std::vector<std::size_t>> subsets(1, first.cones);
+  if(first.cones_chosen_automatically)
+    for(const auto& s : first.cone_subsets_by_preference)
+      if(s != first.cones)
+        subsets.push_back(s);
+  std::vector<double> targets(1, options.reweighting_target_area_ratio);
+  for(double t : options.fallback_reweighting_target_area_ratios)
+    targets.push_back(t);
+  for(std::size_t k = 0; k < subsets.size(); ++k) {
+    for(std::size_t j = 0; j < targets.size(); ++j) {
+      if(k > 0 || j > 0) {
+        Orbifold_initialization_options o = options;
+        o.cones = subsets[k];
+        o.reweighting_target_area_ratio = targets[j];
+        const Orbifold_initialization_result next =
+            compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o);
+        if(j > 0)
+          ++result.reweighting_fallbacks;
+        if(!next.ok)
+          continue; // the maps are unchanged on failure: they keep the last images computed
+        result.orbifold = next;
+        result.orbifold.cones_chosen_automatically = first.cones_chosen_automatically;
+        result.orbifold.cone_trials = first.cone_trials;
+        result.orbifold.cone_subsets_by_preference = first.cone_subsets_by_preference;
+        result.reweighting_target_area_ratio = targets[j];
+      }
+      if(build())
+        return finish();
+    }
+    if(k + 1 < subsets.size())
+      ++result.cone_retries;
+  }
+  return finish();
+}
+
+} // namespace Compatible_intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INITIALIZE_FROM_LANDMARKS_H
