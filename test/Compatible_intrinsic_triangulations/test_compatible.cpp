@@ -5,6 +5,10 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 
+#include <algorithm>
+#include <random>
+#include <unordered_map>
+
 using namespace cit_test;
 typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
 
@@ -445,4 +449,59 @@ TEST_CASE("all repair stages keep both triangulations and the correspondence con
                                               << ", FlipCompatible flips " << flip_compatible);
   REQUIRE(relocated > 0);
   REQUIRE(flip_compatible > 0);
+}
+
+TEST_CASE("the id and edge hash maps agree with std::unordered_map", "[compatible]") {
+  namespace I = CIT::internal;
+  // random insertions, overwrites and erasures over a small key range, so that probe runs,
+  // wrap-arounds at the end of the table and backward shifts all occur; checked against the
+  // standard map after every operation
+  std::mt19937 rng(7);
+  I::Id_pair_map pairs;
+  I::Id_map ids;
+  std::unordered_map<I::Id_pair_map::key_type, int, I::Id_pair_hash> pairs_ref;
+  std::unordered_map<I::Vertex_id, int> ids_ref;
+  std::uniform_int_distribution<int> key(0, 300), op(0, 9);
+  for(int round = 0; round < 20000; ++round) {
+    const I::Vertex_id a = key(rng), b = key(rng) % 40;
+    const I::Id_pair_map::key_type k(std::min(a, b), std::max(a, b));
+    const int o = op(rng);
+    if(o < 5) {
+      pairs[k] = round;
+      pairs_ref[k] = round;
+      ids[a] = round;
+      ids_ref[a] = round;
+    } else if(o < 9) {
+      auto it = pairs.find(k);
+      REQUIRE((it == pairs.end()) == (pairs_ref.count(k) == 0));
+      if(it != pairs.end()) {
+        CHECK(it->second == pairs_ref[k]);
+        pairs.erase(it);
+        pairs_ref.erase(k);
+      }
+      CHECK(ids.erase(a) == ids_ref.erase(a));
+    } else {
+      pairs.clear();
+      pairs_ref.clear();
+    }
+    REQUIRE(pairs.size() == pairs_ref.size());
+    REQUIRE(ids.size() == ids_ref.size());
+    if(round % 97 == 0) { // full comparison
+      for(const auto& kv : pairs_ref) {
+        auto it = pairs.find(kv.first);
+        REQUIRE(it != pairs.end());
+        CHECK(it->second == kv.second);
+      }
+      for(const auto& kv : ids_ref)
+        CHECK(ids.at(kv.first) == kv.second);
+    }
+  }
+  // lookups of absent keys in a full-ish table end at an empty slot
+  I::Id_map dense;
+  dense.reserve(1000);
+  for(int i = 0; i < 1000; ++i)
+    dense[i] = -i;
+  CHECK(dense.size() == 1000);
+  CHECK(dense.find(1000) == dense.end());
+  CHECK(dense.count(999) == 1);
 }

@@ -248,8 +248,8 @@ public:
       return ERROR_INCONSISTENT_VERTEX_IMAGES;
     }
     c.rebuild_maps();
-    for(const auto& kv : c.vertex_of[0])
-      if(!c.vertex_of[1].count(kv.first)) {
+    for(int v = 0; v < c.T(0).vertices_capacity(); ++v)
+      if(c.T(0).vertex_alive(v) && !c.vertex_of[1].count(c.id[0][v])) {
         m_message = "a vertex-to-vertex image is not mutual";
         return ERROR_INCONSISTENT_VERTEX_IMAGES;
       }

@@ -760,6 +760,10 @@ private:
   struct Search
   {
     std::unique_ptr<Cit> trial, kept;
+    // the growth's lowest-energy trial that met the Armijo condition, before the largest
+    // feasible step (see line_search)
+    std::unique_ptr<Cit> best;
+    double best_s = 0, best_E = std::numeric_limits<double>::infinity();
     double smax = 0;
     int builds = 0;
     double s = 0, E = std::numeric_limits<double>::infinity(); // result
@@ -794,6 +798,16 @@ private:
   }
   // keeps the last trial (swaps the two objects)
   static void keep(Search& w) { std::swap(w.trial, w.kept); }
+  // keeps the last trial during the growth; the one it replaces (at step s, energy E) becomes
+  // the growth's best if it meets the Armijo condition with a lower energy than the best so far
+  void keep_growing(Search& w, double E0, double s, double E) const {
+    keep(w);
+    if(w.best && armijo(w, E0, s, E) && E < w.best_E) {
+      std::swap(w.trial, w.best);
+      w.best_s = s;
+      w.best_E = E;
+    }
+  }
 
   double max_tangent_length(const Eigen::VectorXd& d) const {
     double m = 0;
@@ -810,8 +824,12 @@ private:
   // [0.1 s, backtracking_factor * s]: far fewer CITs are built when the accepted step is much
   // shorter than the largest feasible one. (Stopping the growth as soon as the energy rises
   // was tried too: it builds fewer CITs per step but the steps are so much shorter that the
-  // vase needs about twice the time.) On success w.kept holds the new CIT, w.s and w.E its
-  // step and energy, w.smax the largest feasible step.
+  // vase needs about twice the time.) Unlike the reference too, when the largest feasible step
+  // fails the Armijo condition but a shorter step of the growth met it, the lowest-energy such
+  // step is taken at once instead of backtracking from the largest (the reference would build
+  // one or more CITs more and often end at a much shorter step with a higher energy). On
+  // success w.kept holds the new CIT, w.s and w.E its step and energy, w.smax the largest
+  // feasible step.
   void line_search(Search& w, const Images& x, double E0) const {
     const double factor = m_set.max_step_factor;
     const double dnorm = w.d.norm();
@@ -836,11 +854,18 @@ private:
         const double E2 = trial(w, x, s * factor);
         if(!std::isfinite(E2))
           break;
+        keep_growing(w, E0, s, E);
         s *= factor;
         E = E2;
-        keep(w);
       }
       w.smax = s;
+      if(!armijo(w, E0, s, E) && std::isfinite(w.best_E)) { // the growth's best step
+        std::swap(w.kept, w.best);
+        w.s = w.best_s;
+        w.E = w.best_E;
+        w.ok = true;
+        return;
+      }
     }
     // backtracking; the first candidate is the largest feasible step, already built (kept)
     double prev_E = std::numeric_limits<double>::quiet_NaN();
@@ -1195,7 +1220,7 @@ private:
     // the CIT objects of the trials, kept from one step to the next (every build starts
     // afresh from the input meshes, so that only the inputs they share with m_cit matter)
     for(Search& w : searches)
-      for(std::unique_ptr<Cit>* p : {&w.trial, &w.kept}) {
+      for(std::unique_ptr<Cit>* p : {&w.trial, &w.kept, &w.best}) {
         if(m_spare_cits.empty()) {
           p->reset(new Cit(m_cit));
         } else {
@@ -1209,7 +1234,7 @@ private:
       std::vector<std::unique_ptr<Cit>>& spare;
       ~Return_cits() {
         for(Search& w : searches)
-          for(std::unique_ptr<Cit>* p : {&w.trial, &w.kept})
+          for(std::unique_ptr<Cit>* p : {&w.trial, &w.kept, &w.best})
             if(*p)
               spare.push_back(std::move(*p));
       }
