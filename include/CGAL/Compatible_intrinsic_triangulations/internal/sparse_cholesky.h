@@ -26,9 +26,59 @@
 
 #include <vector>
 
+#if defined(CGAL_CIT_USE_CHOLMOD) && defined(__unix__)
+#include <dlfcn.h>
+#endif
+
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
+
+// Runs the CHOLMOD calls of its scope without OpenMP parallel regions. CHOLMOD (as Debian and
+// most distributions build it) runs a few short loops of its supernodal factorization as OpenMP
+// regions with a fixed team of 4 threads; on the optimizer's two cores, beside its own threads,
+// their start-up and spinning workers cost far more than they give (vase: 0.19 s instead of
+// 0.24 s per step for the directions, the same factors to the last bit, since those loops only
+// clear and scatter). The scope sets OpenMP's max-active-levels to 0 on the calling thread (every
+// region then runs on that thread alone) and restores it; the OpenMP runtime is looked up in the
+// process (it is there when CHOLMOD was linked with it), so that the package does not depend on
+// OpenMP.
+class Serial_openmp_scope
+{
+public:
+  Serial_openmp_scope() {
+    const Api& api = runtime();
+    if(api.get != nullptr && api.set != nullptr) {
+      m_previous = api.get();
+      api.set(0);
+    }
+  }
+  ~Serial_openmp_scope() {
+    if(m_previous >= 0)
+      runtime().set(m_previous);
+  }
+  Serial_openmp_scope(const Serial_openmp_scope&) = delete;
+  Serial_openmp_scope& operator=(const Serial_openmp_scope&) = delete;
+
+private:
+  struct Api
+  {
+    int (*get)() = nullptr;
+    void (*set)(int) = nullptr;
+  };
+  static const Api& runtime() {
+    static const Api api = [] {
+      Api a;
+#if defined(CGAL_CIT_USE_CHOLMOD) && defined(__unix__)
+      a.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+      a.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+#endif
+      return a;
+    }();
+    return api;
+  }
+  int m_previous = -1;
+};
 
 class Sparse_cholesky_with_kept_ordering
 {
@@ -126,7 +176,10 @@ public:
 #ifdef CGAL_CIT_USE_CHOLMOD
     cholmod_sparse A = Eigen::viewAsCholmod(m_lower);
     A.stype = -1;
-    cholmod_factorize(&A, m_factor, &m_common);
+    {
+      const Serial_openmp_scope serial;
+      cholmod_factorize(&A, m_factor, &m_common);
+    }
     m_ok = m_common.status == CHOLMOD_OK && m_factor->minor == m_factor->n;
 #else
     m_simplicial.compute(m_pending);
@@ -154,6 +207,7 @@ public:
 #ifdef CGAL_CIT_USE_CHOLMOD
     Eigen::MatrixXd rhs = b;
     cholmod_dense B = Eigen::viewAsCholmod(rhs);
+    const Serial_openmp_scope serial;
     cholmod_dense* X = cholmod_solve(CHOLMOD_A, m_factor, &B, &m_common);
     if(!X)
       return x;
