@@ -433,7 +433,10 @@ inputs (exactly one of the three forms):
                       coordinates must match the vertex); the detected layout is printed. The
                       initial vertex images come from orbifold Tutte embeddings of both meshes
                       (4 cones, parallelogram orbifold, mean-value weights) and are written to
-                      OUT/AtoB_initial.txt and OUT/BtoA_initial.txt before the CIT is built
+                      OUT/AtoB_initial.txt and OUT/BtoA_initial.txt before the CIT is built. If
+                      no CIT builds from them, they are computed again with the conductivity
+                      updates stopped as soon as no embedding triangle is collapsed (a map
+                      more uneven, but one the CIT construction may handle)
   --landmarks-b FILE  landmarks of B, same format; line i corresponds to line i of --landmarks-a
   --cones i,j,k,l     positions (0-based lines) in the landmark files of the 4 landmarks used as
                       cones, in seam order; default: all landmarks if there are 4, else chosen
