@@ -610,6 +610,7 @@ public:
 
   int simple_co_flip() {
     Id_pair_map by_opposite;
+    by_opposite.reserve(std::size_t(T(1).number_of_edges()));
     for(int e = 0; e < T(1).edges_capacity(); ++e)
       if(T(1).edge_alive(e) && !is_compatible(1, e))
         by_opposite[opposite_key(1, e)] = e;
@@ -684,6 +685,7 @@ public:
   /// compatible B edges by the ids of their two opposite vertices
   Id_pair_map compatible_edges_by_opposite(int side) const {
     Id_pair_map m;
+    m.reserve(std::size_t(T(side).number_of_edges()));
     for(int e = 0; e < T(side).edges_capacity(); ++e)
       if(T(side).edge_alive(e) && is_compatible(side, e))
         m[opposite_key(side, e)] = e;
