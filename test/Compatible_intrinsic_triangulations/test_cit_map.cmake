@@ -139,6 +139,16 @@ function(expect_same_energy a b what)
   endif()
 endfunction()
 
+# Sets `shrec` to the shared SHREC directory; when `file` is not there (no shared data set),
+# says SKIPPED and ends the case (a macro, so that return() leaves the script).
+macro(use_shrec file)
+  set(shrec "${DATA_DIR}/shrec")
+  if(NOT DEFINED DATA_DIR OR NOT EXISTS "${shrec}/${file}")
+    message(STATUS "SKIPPED: shared data set absent")
+    return()
+  endif()
+endmacro()
+
 macro(make_pair)
   run(0 --demo genus1 --demo-faces 200 --steps 0 --quiet --out "${dir}/pair")
   set(pair "${dir}/pair")
@@ -284,11 +294,7 @@ elseif(CASE STREQUAL "out_is_input")
   endif()
 
 elseif(CASE STREQUAL "landmarks")
-  set(shrec "${DATA_DIR}/shrec")
-  if(NOT DEFINED DATA_DIR OR NOT EXISTS "${shrec}/381.off")
-    message(STATUS "SKIPPED: shared data set absent")
-    return()
-  endif()
+  use_shrec(381.off)
   # index-per-line landmarks (the first 4 lines of the .vts files): all 4 are the cones
   foreach(id 381 382)
     file(STRINGS "${shrec}/${id}.vts" lines)
@@ -332,11 +338,7 @@ elseif(CASE STREQUAL "landmarks")
 elseif(CASE STREQUAL "landmarks_fallback")
   # 381/385: no CIT builds from the images with the default conductivity updates; cit_map
   # computes them again with fewer updates, builds the CIT and says so
-  set(shrec "${DATA_DIR}/shrec")
-  if(NOT DEFINED DATA_DIR OR NOT EXISTS "${shrec}/385.off")
-    message(STATUS "SKIPPED: shared data set absent")
-    return()
-  endif()
+  use_shrec(385.off)
   run(0 --mesh-a "${shrec}/381.off" --mesh-b "${shrec}/385.off" --landmarks-a "${shrec}/381.vts"
       --landmarks-b "${shrec}/385.vts" --cones 0,11,7,9 --steps 0 --out "${dir}/out_fallback")
   expect_match("${out}" "fewer conductivity updates" "stdout")
@@ -351,11 +353,7 @@ elseif(CASE STREQUAL "landmarks_fallback")
   endif()
 
 elseif(CASE STREQUAL "bad_landmarks")
-  set(shrec "${DATA_DIR}/shrec")
-  if(NOT DEFINED DATA_DIR OR NOT EXISTS "${shrec}/381.off")
-    message(STATUS "SKIPPED: shared data set absent")
-    return()
-  endif()
+  use_shrec(381.off)
   set(common --mesh-a "${shrec}/381.off" --mesh-b "${shrec}/382.off")
   file(WRITE "${dir}/range.txt" "0\n1\n2\n99999999\n")
   run(2 ${common} --landmarks-a "${dir}/range.txt" --landmarks-b "${shrec}/382.vts"

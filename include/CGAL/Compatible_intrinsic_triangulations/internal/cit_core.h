@@ -36,30 +36,28 @@ namespace internal {
 
 typedef std::int64_t Vertex_id;
 
+// MurmurHash3's 64-bit finalizer: ids are small consecutive integers, which a weak combination
+// clusters into long probe runs and bucket chains
+inline std::uint64_t mix_id_bits(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h;
+}
+
 struct Id_pair_hash
 {
-  // a full 64-bit mix (MurmurHash3's finalizer): ids are small consecutive integers, which a
-  // weak combination clusters into long bucket chains
   std::size_t operator()(const std::pair<Vertex_id, Vertex_id>& p) const {
-    std::uint64_t h = std::uint64_t(p.first) * 0x9E3779B97F4A7C15ull + std::uint64_t(p.second);
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdull;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ull;
-    h ^= h >> 33;
-    return std::size_t(h);
+    return std::size_t(
+        mix_id_bits(std::uint64_t(p.first) * 0x9E3779B97F4A7C15ull + std::uint64_t(p.second)));
   }
 };
 
 struct Id_hash
 {
-  std::size_t operator()(Vertex_id x) const {
-    std::uint64_t h = std::uint64_t(x) * 0x9E3779B97F4A7C15ull;
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdull;
-    h ^= h >> 33;
-    return std::size_t(h);
-  }
+  std::size_t operator()(Vertex_id x) const { return std::size_t(mix_id_bits(std::uint64_t(x))); }
 };
 
 // A hash map from vertex ids or ordered vertex-id pairs (ids >= 0) to indices, with open
