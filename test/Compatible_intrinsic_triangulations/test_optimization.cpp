@@ -6,6 +6,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_blocks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
 
 #include <Eigen/Eigenvalues>
@@ -377,6 +378,202 @@ TEST_CASE("sparse Cholesky with a kept ordering", "[optimization]") {
   REQUIRE(chol.factorize(K1));
   CHECK(chol.orderings_computed() == 2);
   CHECK((K1 * chol.solve(b) - b).norm() <= 1e-12 * b.norm());
+#endif
+}
+
+TEST_CASE("the preconditioner's assembly equals the sparse product", "[optimization]") {
+  typedef Eigen::SparseMatrix<double> Sparse;
+  typedef CIT::internal::Bilaplacian_assembler Assembler;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // two triangulated grids (two "sides"): vertices 0..n*n-1 and n*n..2n*n-1
+  const int n = 9, per_side = n * n, nk = 2 * per_side;
+  std::vector<char> fixed(nk, 0);
+  for(int k : {0, 40, per_side + 3, per_side + 77})
+    fixed[k] = 1;
+  std::vector<Assembler::Edge> edges;
+  for(int s = 0; s < 2; ++s)
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j) {
+        const int v = s * per_side + i * n + j;
+        std::vector<int> to;
+        if(j + 1 < n)
+          to.push_back(v + 1);
+        if(i + 1 < n)
+          to.push_back(v + n);
+        if(i + 1 < n && j + 1 < n)
+          to.push_back(v + n + 1);
+        for(int q : to)
+          if(!fixed[v] && !fixed[q])
+            edges.push_back((q + v) % 3 == 0 ? Assembler::Edge{{q, v}} : Assembler::Edge{{v, q}});
+      }
+  auto random_matrix = [&] {
+    Eigen::Matrix2d m;
+    m << 1 + 0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng), 1 + 0.3 * u(rng);
+    return m;
+  };
+  Assembler assembler;
+  for(int round = 0; round < 2; ++round) {
+    std::vector<double> w(edges.size());
+    std::vector<Eigen::Matrix2d> t(edges.size()), ti(edges.size());
+    for(std::size_t e = 0; e < edges.size(); ++e) {
+      w[e] = u(rng); // cotangent weights may be negative
+      t[e] = random_matrix();
+      ti[e] = t[e].inverse();
+    }
+    std::vector<Eigen::Matrix2d> S(nk, Eigen::Matrix2d::Zero()), G(nk, Eigen::Matrix2d::Zero());
+    std::vector<double> mass(nk, 0);
+    std::vector<Eigen::Triplet<double>> Lt, St, Mt, Dt;
+    for(int k = 0; k < nk; ++k) {
+      if(fixed[k]) {
+        Dt.emplace_back(2 * k, 2 * k, 1.0);
+        Dt.emplace_back(2 * k + 1, 2 * k + 1, 1.0);
+        continue;
+      }
+      S[k] = random_matrix();
+      mass[k] = 0.5 + 0.5 * u(rng);
+      G[k] = mass[k] * S[k].transpose() * S[k];
+      for(int a = 0; a < 2; ++a) {
+        for(int b = 0; b < 2; ++b)
+          St.emplace_back(2 * k + a, 2 * k + b, S[k](a, b));
+        Mt.emplace_back(2 * k + a, 2 * k + a, mass[k]);
+      }
+    }
+    for(std::size_t e = 0; e < edges.size(); ++e) {
+      const int i = edges[e][0], j = edges[e][1];
+      for(int a = 0; a < 2; ++a)
+        for(int b = 0; b < 2; ++b) {
+          if(a == b) {
+            Lt.emplace_back(2 * i + a, 2 * i + b, -w[e]);
+            Lt.emplace_back(2 * j + a, 2 * j + b, -w[e]);
+          }
+          Lt.emplace_back(2 * i + a, 2 * j + b, w[e] * ti[e](a, b));
+          Lt.emplace_back(2 * j + a, 2 * i + b, w[e] * t[e](a, b));
+        }
+    }
+    const int N = 2 * nk;
+    Sparse L(N, N), Sm(N, N), M(N, N), Dm(N, N);
+    L.setFromTriplets(Lt.begin(), Lt.end());
+    Sm.setFromTriplets(St.begin(), St.end());
+    M.setFromTriplets(Mt.begin(), Mt.end());
+    Dm.setFromTriplets(Dt.begin(), Dt.end());
+    const Sparse SL = Sm * L;
+    const Sparse reference = Sparse(Sparse(SL.transpose()) * M * SL) + Dm;
+    REQUIRE(assembler.has_layout(nk, fixed, edges, per_side) == (round > 0));
+    if(round == 0)
+      assembler.set_layout(nk, fixed, edges, per_side);
+    REQUIRE(assembler.has_layout(nk, fixed, edges, per_side));
+    for(bool parallel : {false, true}) {
+      Sparse P;
+      assembler.assemble(w, t, ti, G, parallel, P);
+      REQUIRE(P.rows() == N);
+      REQUIRE(P.cols() == N);
+      CHECK(P.isCompressed());
+      const double error = Eigen::MatrixXd(P - reference).cwiseAbs().maxCoeff();
+      CHECK(error <= 1e-12 * Eigen::MatrixXd(reference).cwiseAbs().maxCoeff());
+      // the pattern is the reference's structure (2-rings and the fixed diagonals)
+      CHECK(P.nonZeros() >= reference.nonZeros());
+      CHECK(Eigen::MatrixXd(P).isApprox(Eigen::MatrixXd(P.transpose())));
+    }
+    // a different fixed set needs a new layout
+    fixed[per_side + 10] = 1;
+    CHECK(!assembler.has_layout(nk, fixed, edges, per_side));
+    fixed[per_side + 10] = 0;
+  }
+}
+
+TEST_CASE("the block congruence equals the sparse product", "[optimization]") {
+  typedef Eigen::SparseMatrix<double> Sparse;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int blocks = 30, N = 2 * blocks;
+  std::vector<Eigen::Triplet<double>> t;
+  for(int q = 0; q < 60; ++q) {
+    const int k = int(rng() % blocks), l = int(rng() % blocks);
+    for(int a = 0; a < 2; ++a)
+      for(int b = 0; b < 2; ++b) {
+        const double x = u(rng);
+        t.emplace_back(2 * k + a, 2 * l + b, x);
+        t.emplace_back(2 * l + b, 2 * k + a, x);
+      }
+  }
+  Sparse H(N, N);
+  H.setFromTriplets(t.begin(), t.end());
+  std::vector<Eigen::Matrix2d> A(blocks);
+  std::vector<Eigen::Triplet<double>> at;
+  for(int k = 0; k < blocks; ++k) {
+    A[k] << u(rng), u(rng), u(rng), u(rng);
+    for(int a = 0; a < 2; ++a)
+      for(int b = 0; b < 2; ++b)
+        at.emplace_back(2 * k + a, 2 * k + b, A[k](a, b));
+  }
+  Sparse Am(N, N);
+  Am.setFromTriplets(at.begin(), at.end());
+  const Eigen::MatrixXd reference = Eigen::MatrixXd(Sparse(Am.transpose()) * H * Am);
+  Sparse G = H;
+  REQUIRE(CIT::internal::congruence_by_blocks(G, A));
+  CHECK(G.nonZeros() == H.nonZeros());
+  CHECK((Eigen::MatrixXd(G) - reference).cwiseAbs().maxCoeff() <=
+        1e-14 * reference.cwiseAbs().maxCoeff());
+  // a pattern with a partial block is refused and left alone
+  std::vector<Eigen::Triplet<double>> partial = t;
+  partial.emplace_back(0, 2 * blocks - 1, 1.0);
+  Sparse P(N, N);
+  P.setFromTriplets(partial.begin(), partial.end());
+  if(P.coeff(1, 2 * blocks - 1) == 0 && P.coeff(0, 2 * blocks - 2) == 0) {
+    const Sparse before = P;
+    CHECK(!CIT::internal::congruence_by_blocks(P, A));
+    CHECK(Eigen::MatrixXd(P - before).cwiseAbs().maxCoeff() == 0);
+  }
+}
+
+TEST_CASE("a sparse sum with a kept pattern", "[optimization]") {
+  typedef Eigen::SparseMatrix<double> Sparse;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int N = 40;
+  auto random_symmetric = [&](int entries) {
+    std::vector<Eigen::Triplet<double>> t;
+    for(int q = 0; q < entries; ++q) {
+      const int i = int(rng() % N), j = int(rng() % N);
+      const double x = u(rng);
+      t.emplace_back(i, j, x);
+      t.emplace_back(j, i, x);
+    }
+    for(int i = 0; i < N; ++i)
+      t.emplace_back(i, i, 4.0 * N);
+    Sparse m(N, N);
+    m.setFromTriplets(t.begin(), t.end());
+    return m;
+  };
+  Sparse A = random_symmetric(60), B = random_symmetric(30), C = random_symmetric(90);
+  CIT::internal::Sparse_sum sum;
+  sum.set_terms({&A, &B, &C});
+  CHECK(sum.pattern().nonZeros() == Sparse(A + B + C).nonZeros());
+  const Sparse& S = sum.evaluate({&A, &B, &C}, {1.0, 0.5, -2.0});
+  CHECK((Eigen::MatrixXd(S) - Eigen::MatrixXd(A + 0.5 * B - 2.0 * C)).cwiseAbs().maxCoeff() <=
+        1e-13);
+  // new values in the same patterns
+  A *= 3.0;
+  const Sparse& S2 = sum.evaluate({&A, &B, &C}, {1.0, 1.0, 1.0});
+  CHECK((Eigen::MatrixXd(S2) - Eigen::MatrixXd(A + B + C)).cwiseAbs().maxCoeff() <= 1e-13);
+  // a term with another pattern is refused
+  const Sparse D = random_symmetric(61);
+  if(D.nonZeros() != A.nonZeros())
+    CHECK(sum.evaluate({&D, &B, &C}, {1.0, 1.0, 1.0}).size() == 0);
+  // the Cholesky factorization analyzed on the pattern takes the values afterwards
+  sum.set_terms({&A, &B});
+  CIT::internal::Sparse_cholesky_with_kept_ordering chol;
+  REQUIRE(chol.analyze(sum.pattern()));
+  const Sparse& K = sum.evaluate({&A, &B}, {1.0, 1.0});
+  REQUIRE(chol.set_values(K));
+  REQUIRE(chol.factorize_analyzed());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(N, -1, 1);
+  CHECK((K * chol.solve(b) - b).norm() <= 1e-12 * b.norm());
+#ifdef CGAL_CIT_USE_CHOLMOD
+  // values of another pattern are refused
+  CHECK(!chol.set_values(C));
+  CHECK(!chol.factorize_analyzed());
 #endif
 }
 

@@ -208,8 +208,8 @@ void compute_map_derivatives(const Cit_core<LK>& core,
         continue;
       const int ra = 2 * ft.var[a / 2] + (a & 1);
       out.gradient[ra] += ft.fd.gradient[a];
-      for(int b = 0; b < 6; ++b)
-        if(ft.active[b] && ft.fd.hessian(a, b) != 0)
+      for(int b = 0; b < 6; ++b) // zeros too: the pattern is made of whole 2x2 blocks
+        if(ft.active[b])
           triplets.emplace_back(ra, 2 * ft.var[b / 2] + (b & 1), ft.fd.hessian(a, b));
     }
   }

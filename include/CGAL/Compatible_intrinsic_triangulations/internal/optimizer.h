@@ -13,6 +13,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/parallel.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_blocks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
 
 #include <Eigen/Sparse>
@@ -573,16 +574,64 @@ private:
     return T;
   }
 
+  // the edges of L (as pairs of variable vertices): the input edges of both sides whose ends
+  // move, side 0's first (first_edge[s]: the first of side s, first_edge[2]: their number);
+  // none without edge images; input_edge: the input edge of each
+  void preconditioner_edges(const Map_derivatives& D,
+                            bool have_images,
+                            std::vector<Bilaplacian_assembler::Edge>& edges,
+                            std::array<int, 3>& first_edge,
+                            std::vector<int>& input_edge) const {
+    edges.clear();
+    input_edge.clear();
+    first_edge = {{0, 0, 0}};
+    if(have_images)
+      for(int s = 0; s < 2; ++s) {
+        const Triangulation& IP = m_cit.core().tri[s].input();
+        first_edge[s] = int(edges.size());
+        for(int E = 0; E < IP.edges_capacity(); ++E) {
+          if(!IP.edge_alive(E))
+            continue;
+          const int i = IP.source(2 * E), j = IP.target(2 * E);
+          const int ki = s == 0 ? i : m_n[0] + i, kj = s == 0 ? j : m_n[0] + j;
+          if(D.fixed[ki] || D.fixed[kj])
+            continue;
+          edges.push_back({{ki, kj}});
+          input_edge.push_back(E);
+        }
+      }
+    first_edge[2] = int(edges.size());
+  }
+
+  // the pattern of P for the derivatives D (fixed vertices) and whether edge images exist
+  void set_preconditioner_layout(const Map_derivatives& D, bool have_images) {
+    std::vector<Bilaplacian_assembler::Edge> edges;
+    std::array<int, 3> first_edge;
+    std::vector<int> input_edge;
+    preconditioner_edges(D, have_images, edges, first_edge, input_edge);
+    const int nk = m_n[0] + m_n[1];
+    if(!m_assembler.has_layout(nk, D.fixed, edges, m_n[0]))
+      m_assembler.set_layout(nk, D.fixed, edges, m_n[0]);
+  }
+
   // S (metric), M (mass) and the preconditioner P = (S L)^T M (S L) + D of the current CIT;
-  // the two sides (their own rows and columns) on two threads when there are several
+  // the two sides (their own rows and columns) on two threads when there are several. P is
+  // assembled into the pattern of the first step (see Bilaplacian_assembler): the input edges
+  // and the fixed vertices do not change.
   void build_preconditioner(const Map_derivatives& D, const Images& x) {
-    const int N = D.size();
+    const int nk = m_n[0] + m_n[1];
     const Overlay_data& ov = m_cit.overlay().data;
     const bool have_images = m_cit.overlay_status() == OK;
-    std::array<std::vector<Eigen::Triplet<double>>, 2> Lt, St, Mt;
-    std::array<int, 2> failures{{0, 0}};
-    m_S.assign(m_n[0] + m_n[1], Eigen::Matrix2d::Zero());
+    m_S.assign(nk, Eigen::Matrix2d::Zero());
     m_S_unscaled = m_S;
+    std::vector<Bilaplacian_assembler::Edge> edges;
+    std::array<int, 3> first_edge;
+    std::vector<int> input_edge;
+    preconditioner_edges(D, have_images, edges, first_edge, input_edge);
+    std::vector<double> w(edges.size(), 0.0);
+    std::vector<Eigen::Matrix2d> t(edges.size()), ti(edges.size());
+    std::vector<Eigen::Matrix2d> G(nk, Eigen::Matrix2d::Zero());
+    std::array<int, 2> failures{{0, 0}};
     auto side = [&](int s) {
       const Tri& Q = m_cit.core().tri[1 - s];
       const Triangulation& IQ = Q.input();
@@ -597,31 +646,19 @@ private:
             mass[v] += IP.face_area(f) * scale_p * scale_p / 3;
       for(int i = 0; i < m_n[s]; ++i) {
         const int k = s == 0 ? i : m_n[0] + i;
-        const int r = dof(s, i);
-        if(D.fixed[k]) {
-          Mt[s].emplace_back(r, r, 0.0);
+        if(D.fixed[k])
           continue;
-        }
         const int F = variable_face(IQ, x[s][i]);
         m_S_unscaled[k] = barycentric_to_tangent(IQ, F, 1.0);
         m_S[k] = scale_q * m_S_unscaled[k];
-        for(int a = 0; a < 2; ++a) {
-          for(int b = 0; b < 2; ++b)
-            St[s].emplace_back(r + a, r + b, m_S[k](a, b));
-          Mt[s].emplace_back(r + a, r + a, mass[i]);
-        }
+        G[k] = mass[i] * m_S[k].transpose() * m_S[k];
       }
-      if(!have_images)
-        return;
       // connection Laplacian over the input edges of P, transported along their images on Q
       std::vector<Surface_point> pts;
-      for(int E = 0; E < IP.edges_capacity(); ++E) {
-        if(!IP.edge_alive(E))
-          continue;
-        const int i = IP.source(2 * E), j = IP.target(2 * E);
-        const int ki = s == 0 ? i : m_n[0] + i, kj = s == 0 ? j : m_n[0] + j;
-        if(D.fixed[ki] || D.fixed[kj])
-          continue;
+      for(int e = first_edge[s]; e < first_edge[s + 1]; ++e) {
+        const int E = input_edge[e];
+        const int ki = edges[e][0], kj = edges[e][1];
+        const int i = s == 0 ? ki : ki - m_n[0], j = s == 0 ? kj : kj - m_n[0];
         pts.clear();
         for(int q = ov.edge_image_offsets[s][E]; q < ov.edge_image_offsets[s][E + 1]; ++q)
           pts.push_back(ov.location[ov.edge_image_vertices[s][q]][1 - s]);
@@ -631,44 +668,17 @@ private:
         if(!ok)
           ++failures[s];
         // barycentric transport from i's frame to j's
-        const Eigen::Matrix2d t = m_S_unscaled[kj].inverse() * R * m_S_unscaled[ki];
-        const Eigen::Matrix2d ti = t.inverse();
-        const double w = IP.edge_cotan_weight(E);
-        const int ri = dof(s, i), rj = dof(s, j);
-        for(int a = 0; a < 2; ++a)
-          for(int b = 0; b < 2; ++b) {
-            if(a == b) {
-              Lt[s].emplace_back(ri + a, ri + b, -w);
-              Lt[s].emplace_back(rj + a, rj + b, -w);
-            }
-            Lt[s].emplace_back(ri + a, rj + b, w * ti(a, b));
-            Lt[s].emplace_back(rj + a, ri + b, w * t(a, b));
-          }
+        t[e] = m_S_unscaled[kj].inverse() * R * m_S_unscaled[ki];
+        ti[e] = t[e].inverse();
+        w[e] = IP.edge_cotan_weight(E);
       }
     };
     run_beside(
         m_set.threads > 1, [&] { side(0); }, [&] { side(1); });
     m_transport_failures += failures[0] + failures[1];
-    // side 0's entries first, as if the sides were processed in turn
-    auto matrix = [N](std::array<std::vector<Eigen::Triplet<double>>, 2>& t) {
-      t[0].insert(t[0].end(), t[1].begin(), t[1].end());
-      Sparse m(N, N);
-      m.setFromTriplets(t[0].begin(), t[0].end());
-      return m;
-    };
-    const Sparse L = matrix(Lt), Sm = matrix(St), M = matrix(Mt);
-    const Sparse SL = Sm * L;
-    m_P = Sparse(SL.transpose()) * M * SL;
-    std::vector<Eigen::Triplet<double>> Dt;
-    for(int k = 0; k < m_n[0] + m_n[1]; ++k)
-      if(D.fixed[k]) {
-        Dt.emplace_back(2 * k, 2 * k, 1.0);
-        Dt.emplace_back(2 * k + 1, 2 * k + 1, 1.0);
-      }
-    Sparse Dm(N, N);
-    Dm.setFromTriplets(Dt.begin(), Dt.end());
-    m_P += Dm;
-    m_P.makeCompressed();
+    if(!m_assembler.has_layout(nk, D.fixed, edges, m_n[0]))
+      m_assembler.set_layout(nk, D.fixed, edges, m_n[0]);
+    m_assembler.assemble(w, t, ti, G, m_set.threads > 1, m_P);
   }
 
   // ---------------------------------------------------------------- displacement and trials
@@ -965,16 +975,14 @@ private:
     return ok;
   }
 
-  // the smoothed gradient and Hessian: g + sum_k 2^-k g_k (paper Sec. 6.2, history newest
-  // first, already transported to the current frames)
-  void smoothed(const Map_derivatives& D, Eigen::VectorXd& gs, Sparse& Hs) const {
+  // the smoothed gradient g + sum_k 2^-k g_k (paper Sec. 6.2, history newest first, already
+  // transported to the current frames; the Hessian is smoothed alike in the system's terms)
+  void smoothed_gradient(const Map_derivatives& D, Eigen::VectorXd& gs) const {
     gs = D.gradient;
-    Hs = D.hessian;
     double w = 1;
     for(const History_entry& h : m_history) {
       w *= 0.5;
       gs += w * h.gradient;
-      Hs += w * h.hessian;
     }
   }
 
@@ -1009,30 +1017,42 @@ private:
     return T;
   }
 
+  // A^T H A for the block-diagonal A by the general product (for a Hessian whose pattern is not
+  // made of whole blocks)
+  static Sparse general_congruence(const Sparse& H, const std::vector<Eigen::Matrix2d>& A) {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(4 * A.size());
+    for(std::size_t k = 0; k < A.size(); ++k)
+      for(int a = 0; a < 2; ++a)
+        for(int b = 0; b < 2; ++b)
+          t.emplace_back(2 * int(k) + a, 2 * int(k) + b, A[k](a, b));
+    Sparse Am(H.rows(), H.cols());
+    Am.setFromTriplets(t.begin(), t.end());
+    Sparse r = Sparse(Am.transpose()) * H * Am;
+    r.makeCompressed();
+    return r;
+  }
+
   // moves the history to the frames of the current CIT: g <- T^-T g and H <- T^-T H T^-1
   void transport_history(const Images& x_old, const std::vector<double>& rotation) {
     if(m_history.empty())
       return;
     const std::vector<Eigen::Matrix2d> T = transports(x_old, m_moved, images(m_cit), rotation);
-    const int N = 2 * int(T.size());
-    std::vector<Eigen::Triplet<double>> Tt;
-    Tt.reserve(4 * T.size());
-    for(std::size_t k = 0; k < T.size(); ++k) {
-      const Eigen::Matrix2d Tinv = T[k].inverse();
-      for(int a = 0; a < 2; ++a)
-        for(int b = 0; b < 2; ++b)
-          Tt.emplace_back(2 * int(k) + a, 2 * int(k) + b, Tinv(a, b));
-    }
-    Sparse Ti(N, N);
-    Ti.setFromTriplets(Tt.begin(), Tt.end());
-    const Sparse TiT = Ti.transpose();
+    std::vector<Eigen::Matrix2d> Tinv(T.size());
+    for(std::size_t k = 0; k < T.size(); ++k)
+      Tinv[k] = T[k].inverse();
     // the entries are independent: every other one on a second thread when there are several
     auto move_entries = [&](std::size_t first, std::size_t stride) {
       for(std::size_t q = first; q < m_history.size(); q += stride) {
         History_entry& h = m_history[q];
-        h.gradient = TiT * h.gradient;
-        h.hessian = Sparse(TiT * h.hessian * Ti);
-        h.hessian.makeCompressed();
+        for(std::size_t k = 0; k < T.size(); ++k) {
+          const Eigen::Vector2d g(h.gradient[2 * k], h.gradient[2 * k + 1]);
+          const Eigen::Vector2d moved = Tinv[k].transpose() * g;
+          h.gradient[2 * k] = moved[0];
+          h.gradient[2 * k + 1] = moved[1];
+        }
+        if(!congruence_by_blocks(h.hessian, Tinv))
+          h.hessian = general_congruence(h.hessian, Tinv);
       }
     };
     run_beside(
@@ -1048,19 +1068,52 @@ private:
     };
     auto t = Clock::now();
     Map_derivatives D;
-    {
-      // the overlay (for the edge images of the preconditioner) is built beside the
-      // derivatives; both only read the CIT
-      run_beside(
-          m_set.threads > 1,
-          [&] {
-            compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
-          },
-          [&] { (void)m_cit.overlay(); });
-    }
+    // the system K0 = Hs + wL P of the second-order direction: its pattern is known before P's
+    // values (P's pattern is kept), so that the pattern and its symbolic analysis are prepared
+    // with the derivatives, beside the overlay (for the edge images of the preconditioner); all
+    // of them only read the CIT. Hs: the Hessian smoothed with the history.
+    const bool with_system = !first_order;
+    const bool with_P = with_system && wL != 0;
+    bool analyzed = false;
+    std::vector<const Sparse*> terms;
+    std::vector<double> weights;
+    auto prepare_system = [&]() {
+      terms.assign(1, &D.hessian);
+      weights.assign(1, 1.0);
+      double w = 1;
+      for(const History_entry& h : m_history) {
+        w *= 0.5;
+        terms.push_back(&h.hessian);
+        weights.push_back(w);
+      }
+      if(with_P) {
+        terms.push_back(&m_assembler.pattern());
+        weights.push_back(wL);
+      }
+      m_system.set_terms(terms);
+      analyzed = m_cholesky.analyze(m_system.pattern());
+      if(with_P)
+        terms.back() = &m_P;
+    };
+    bool prepared_with_images = false;
+    run_beside(
+        m_set.threads > 1,
+        [&] {
+          compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
+          if(with_system) {
+            if(with_P) // the layout for edge images (the overlay is being built)
+              set_preconditioner_layout(D, true);
+            prepared_with_images = true;
+            prepare_system();
+          }
+        },
+        [&] { (void)m_cit.overlay(); });
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
+    // without edge images (a failed overlay) P has another pattern
+    if(with_system && prepared_with_images != (m_cit.overlay_status() == OK) && with_P)
+      prepare_system();
     m_stage_seconds[0] += seconds_since(t);
     const double E0 = m_cit.energy();
     const Eigen::VectorXd& g = D.gradient;
@@ -1086,7 +1139,7 @@ private:
     // current energy clears the history (as the reference).
     t = Clock::now();
     Eigen::VectorXd gs;
-    Sparse K0;
+    const Sparse* K0 = nullptr;
     Eigen::SimplicialLDLT<Sparse> fallback;
     bool factorized = false, use_fallback = false, consistent = false;
     auto solve = [&](const auto& b) {
@@ -1110,23 +1163,24 @@ private:
       w.slope = g.dot(w.d);
       usable[q] = w.slope < 0 && consistent;
     };
-    for(;;) {
-      Sparse Hs;
-      smoothed(D, gs, Hs);
+    for(bool first_round = true;; first_round = false) {
+      if(!first_round && with_system)
+        prepare_system(); // without the history
+      smoothed_gradient(D, gs);
       consistent = g.dot(gs) >= 0;
       Search& w = searches[middle];
       if(first_order) {
         w.d = -gs;
       } else {
-        K0 = wL == 0 ? Hs : Sparse(Hs + wL * m_P);
+        K0 = &m_system.evaluate(terms, weights);
         // a worn kept ordering (the factorization costs noticeably more than with a fresh one)
         // is replaced for the next steps by one computed beside the numeric factorization
         Sparse_cholesky_with_kept_ordering::Ordering fresh;
-        const bool analyzed = m_cholesky.analyze(K0);
-        const bool worn = analyzed && m_cholesky.ordering_is_worn();
+        const bool with_values = analyzed && m_cholesky.set_values(*K0);
+        const bool worn = with_values && m_cholesky.ordering_is_worn();
         run_beside(
             m_set.threads > 1 && worn,
-            [&] { factorized = analyzed && m_cholesky.factorize_analyzed(); },
+            [&] { factorized = with_values && m_cholesky.factorize_analyzed(); },
             [&] {
               if(worn)
                 fresh = m_cholesky.compute_ordering();
@@ -1136,7 +1190,7 @@ private:
         use_fallback = false;
         if(!factorized && Sparse_cholesky_with_kept_ordering::is_cholmod) {
           // Eigen's LDL^T where CHOLMOD's LL^T fails (without CHOLMOD it was that already)
-          fallback.compute(K0);
+          fallback.compute(*K0);
           factorized = use_fallback = fallback.info() == Eigen::Success;
         }
         w.d = solve(Eigen::VectorXd(-gs));
@@ -1158,7 +1212,7 @@ private:
       }
       if(factorized && m > 0) {
         auto K = [&](const Eigen::MatrixXd& V) -> Eigen::MatrixXd {
-          Eigen::MatrixXd KV = K0 * V;
+          Eigen::MatrixXd KV = *K0 * V;
           const Eigen::MatrixXd PV = m_P * V;
           for(Eigen::Index j = 0; j < m; ++j)
             KV.col(j) += c[j] * PV.col(j);
@@ -1173,7 +1227,7 @@ private:
             w.d = X.col(j);
           } else {
             // far from l = 0 (should not happen): factorize this matrix too
-            Eigen::SimplicialLDLT<Sparse> own(Sparse(K0 + c[j] * m_P));
+            Eigen::SimplicialLDLT<Sparse> own(Sparse(*K0 + c[j] * m_P));
             w.d = own.solve(-gs);
             if(own.info() != Eigen::Success)
               w.d.resize(0);
@@ -1324,6 +1378,8 @@ private:
   std::vector<char> m_fixed;
   std::vector<Eigen::Matrix2d> m_S, m_S_unscaled; // per input vertex (A then B)
   Sparse m_P;
+  Bilaplacian_assembler m_assembler;              // the pattern of m_P
+  Sparse_sum m_system;                            // K0 = Hs + wL P, with its pattern
   Sparse_cholesky_with_kept_ordering m_cholesky;  // of H + wL P; its ordering is state
   std::vector<std::unique_ptr<Cit>> m_spare_cits; // for the trials of the next step
   double m_smax = -1;

@@ -189,6 +189,43 @@ public:
     return m_ok;
   }
 
+  /// takes the values of `K`, a compressed matrix with the pattern of the analyzed one, for
+  /// the next `factorize_analyzed()` (the analysis only reads the pattern: it can be done
+  /// before the values are known); false (and no factorization) if the patterns differ
+  bool set_values(const Sparse& K) {
+    if(!m_analyzed)
+      return false;
+#ifdef CGAL_CIT_USE_CHOLMOD
+    bool same = K.isCompressed() && K.rows() == m_lower.rows() && K.cols() == m_lower.cols();
+    double* v = m_lower.valuePtr();
+    const int* li = m_lower.innerIndexPtr();
+    int q = 0;
+    for(int c = 0; same && c < int(K.cols()); ++c) {
+      if(q != m_lower.outerIndexPtr()[c]) {
+        same = false;
+        break;
+      }
+      for(int p = K.outerIndexPtr()[c]; p < K.outerIndexPtr()[c + 1]; ++p) {
+        const int r = K.innerIndexPtr()[p];
+        if(r < c)
+          continue;
+        if(q >= m_lower.outerIndexPtr()[c + 1] || li[q] != r) {
+          same = false;
+          break;
+        }
+        v[q++] = K.valuePtr()[p];
+      }
+    }
+    if(!same || q != m_lower.nonZeros()) {
+      m_analyzed = m_ok = false;
+      return false;
+    }
+#else
+    m_pending = K;
+#endif
+    return true;
+  }
+
   /// `Eigen::Success` after a successful factorization
   Eigen::ComputationInfo info() const { return m_ok ? Eigen::Success : Eigen::NumericalIssue; }
 
