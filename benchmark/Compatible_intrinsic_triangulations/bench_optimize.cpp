@@ -58,8 +58,8 @@ void run(
     last = r.seconds;
     std::cerr << name << " step " << r.step << " energy " << std::setprecision(10) << r.energy
               << std::setprecision(6) << " (" << (r.first_order ? "first" : "second")
-              << " order, step " << r.step_size << ", " << r.cit_builds << " CITs, " << r.seconds
-              << " s)\n";
+              << " order, step " << r.step_size << ", wL " << r.laplacian_weight << ", "
+              << r.cit_builds << " CITs, " << r.seconds << " s)\n";
     return true;
   };
   const double E0 = cit.energy();

@@ -76,42 +76,60 @@ class Sparse_sum
 public:
   typedef Eigen::SparseMatrix<double> Sparse;
 
-  /// the pattern of the sum of the compressed matrices `terms` (of one size)
+  /// the pattern of the sum of the compressed matrices `terms` (of one size, sorted rows in
+  /// every column, as Eigen makes them)
   void set_terms(const std::vector<const Sparse*>& terms) {
     const int rows = terms.empty() ? 0 : int(terms[0]->rows());
     const int cols = terms.empty() ? 0 : int(terms[0]->cols());
-    std::vector<int> outer(cols + 1, 0), inner, marker(rows, -1), column;
+    std::vector<int> outer(cols + 1, 0), inner, marker(rows, -1), extra;
+    inner.reserve(terms.empty() ? 0 : std::size_t(terms[0]->nonZeros()) * 2);
     for(int c = 0; c < cols; ++c) {
-      column.clear();
-      for(const Sparse* t : terms)
-        for(int p = t->outerIndexPtr()[c]; p < t->outerIndexPtr()[c + 1]; ++p) {
-          const int r = t->innerIndexPtr()[p];
+      // the rows of the term with the most entries in this column (sorted), then the rows of
+      // the others that it lacks (few: sorted apart and merged)
+      std::size_t base = 0;
+      for(std::size_t q = 1; q < terms.size(); ++q)
+        if(column_size(*terms[q], c) > column_size(*terms[base], c))
+          base = q;
+      const Sparse& b = *terms[base];
+      const int* b_first = b.innerIndexPtr() + b.outerIndexPtr()[c];
+      const int* b_last = b.innerIndexPtr() + b.outerIndexPtr()[c + 1];
+      for(const int* r = b_first; r != b_last; ++r)
+        marker[*r] = c;
+      extra.clear();
+      for(std::size_t q = 0; q < terms.size(); ++q) {
+        if(q == base)
+          continue;
+        const Sparse& t = *terms[q];
+        for(int p = t.outerIndexPtr()[c]; p < t.outerIndexPtr()[c + 1]; ++p) {
+          const int r = t.innerIndexPtr()[p];
           if(marker[r] != c) {
             marker[r] = c;
-            column.push_back(r);
+            extra.push_back(r);
           }
         }
-      std::sort(column.begin(), column.end());
-      inner.insert(inner.end(), column.begin(), column.end());
+      }
+      std::sort(extra.begin(), extra.end());
+      const std::size_t at = inner.size();
+      inner.resize(at + std::size_t(b_last - b_first) + extra.size());
+      std::merge(b_first, b_last, extra.begin(), extra.end(), inner.begin() + std::ptrdiff_t(at));
       outer[c + 1] = int(inner.size());
     }
     const std::vector<double> zeros(inner.size(), 0.0);
     m_sum = Eigen::Map<const Sparse>(rows, cols, int(inner.size()), outer.data(), inner.data(),
                                      zeros.data());
     m_sum.makeCompressed();
-    // where each term's entries go (the rows of a column of the sum are sorted)
+    // where each term's entries go: a walk along the sorted rows of each column of the sum
     m_position.assign(terms.size(), std::vector<int>());
     for(std::size_t q = 0; q < terms.size(); ++q) {
       const Sparse& t = *terms[q];
       std::vector<int>& pos = m_position[q];
       pos.resize(std::size_t(t.nonZeros()));
       for(int c = 0; c < cols; ++c) {
-        const int* first = m_sum.innerIndexPtr() + m_sum.outerIndexPtr()[c];
-        const int* last = m_sum.innerIndexPtr() + m_sum.outerIndexPtr()[c + 1];
-        const int* at = first;
+        int at = m_sum.outerIndexPtr()[c];
         for(int p = t.outerIndexPtr()[c]; p < t.outerIndexPtr()[c + 1]; ++p) {
-          at = std::lower_bound(at, last, t.innerIndexPtr()[p]);
-          pos[p] = int(at - m_sum.innerIndexPtr());
+          while(m_sum.innerIndexPtr()[at] < t.innerIndexPtr()[p])
+            ++at;
+          pos[p] = at;
         }
       }
     }
@@ -146,6 +164,10 @@ public:
   }
 
 private:
+  static int column_size(const Sparse& m, int c) {
+    return m.outerIndexPtr()[c + 1] - m.outerIndexPtr()[c];
+  }
+
   std::vector<std::vector<int>> m_position;
   Sparse m_sum;
 };
