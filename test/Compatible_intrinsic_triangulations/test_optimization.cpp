@@ -282,6 +282,35 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
   REQUIRE(cit.energy() < E0);
 }
 
+TEST_CASE("the overlay's edge images alone equal those of the whole overlay", "[optimization]") {
+  Pair p;
+  make_generated_pair(p, 800);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  Cit light = cit;
+  light.invalidate_overlay();
+  const auto& whole = cit.overlay();
+  const auto& images = light.overlay_edge_images();
+  REQUIRE(whole.error == CIT::OK);
+  REQUIRE(images.error == CIT::OK);
+  CHECK(images.data.number_of_polygons() == 0);
+  CHECK(whole.data.number_of_polygons() > 0);
+  REQUIRE(images.data.location.size() == whole.data.location.size());
+  bool same_locations = true;
+  for(std::size_t v = 0; v < whole.data.location.size(); ++v)
+    for(int side = 0; side < 2; ++side)
+      same_locations =
+          same_locations && images.data.location[v][side] == whole.data.location[v][side];
+  CHECK(same_locations);
+  for(int side = 0; side < 2; ++side) {
+    CHECK(images.data.edge_image_offsets[side] == whole.data.edge_image_offsets[side]);
+    CHECK(images.data.edge_image_vertices[side] == whole.data.edge_image_vertices[side]);
+  }
+  // once the whole overlay exists it serves both
+  (void)light.overlay();
+  CHECK(light.overlay_edge_images().data.number_of_polygons() == whole.data.number_of_polygons());
+}
+
 TEST_CASE("optimizer steps do not depend on the number of threads", "[optimization]") {
   // the line searches of a step (or the builds at the step of l = 0) run in their own threads
   // and share the build slots, a build with a free second slot processes both models at once,

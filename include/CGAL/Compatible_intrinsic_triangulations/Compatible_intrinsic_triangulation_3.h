@@ -127,6 +127,7 @@ public:
     repoint();
     std::lock_guard<std::mutex> lock(o.m_overlay_mutex);
     m_overlay = o.m_overlay;
+    m_overlay_edge_images = o.m_overlay_edge_images;
   }
   /// copies the whole state
   Compatible_intrinsic_triangulation_3& operator=(const Compatible_intrinsic_triangulation_3& o) {
@@ -141,6 +142,7 @@ public:
     if(this != &o) {
       std::scoped_lock lock(m_overlay_mutex, o.m_overlay_mutex);
       m_overlay = o.m_overlay;
+      m_overlay_edge_images = o.m_overlay_edge_images;
     }
     return *this;
   }
@@ -570,28 +572,20 @@ public:
   };
   const Overlay_cache& overlay() const {
     std::lock_guard<std::mutex> lock(m_overlay_mutex);
-    if(!m_overlay) {
-      auto o = std::make_shared<Overlay_cache>();
-      if(is_compatible()) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const internal::Triangulation& A = m_sp[0].core().intrinsic();
-        std::vector<int> vb(A.vertices_capacity(), -1), hb(A.halfedges_capacity(), -1);
-        for(int v = 0; v < A.vertices_capacity(); ++v)
-          if(A.vertex_alive(v))
-            vb[v] = corresponding_vertex(0, v);
-        for(int h = 0; h < A.halfedges_capacity(); ++h)
-          if(A.edge_alive(h >> 1))
-            hb[h] = corresponding_halfedge(0, h);
-        internal::Overlay_builder<typename Traits::Layout_kernel> builder(m_sp[0].core(),
-                                                                          m_sp[1].core(), vb, hb);
-        o->error = builder.build(o->data, o->message);
-        o->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      } else {
-        o->message = get_error_message(ERROR_NOT_COMPATIBLE);
-      }
-      m_overlay = o;
-    }
+    if(!m_overlay)
+      m_overlay = build_overlay(false);
     return *m_overlay;
+  }
+  /// the overlay's vertices and edge images (`data` has no polygons and no point location
+  /// unless the whole overlay was built already), as the optimizer needs them; cheaper than
+  /// `overlay()`, with the same vertices and edge images
+  const Overlay_cache& overlay_edge_images() const {
+    std::lock_guard<std::mutex> lock(m_overlay_mutex);
+    if(m_overlay)
+      return *m_overlay;
+    if(!m_overlay_edge_images)
+      m_overlay_edge_images = build_overlay(true);
+    return *m_overlay_edge_images;
   }
   /// the image (on the other input mesh) of input vertex i of `side` the CIT was built from
   const Surface_point& built_from(int side, Index i) const { return m_built_from[side][i]; }
@@ -599,6 +593,7 @@ public:
   void invalidate_overlay() {
     std::lock_guard<std::mutex> lock(m_overlay_mutex);
     m_overlay.reset();
+    m_overlay_edge_images.reset();
   }
   const internal::Cit_core<typename Traits::Layout_kernel>& core() const { return m_core; }
   internal::Cit_core<typename Traits::Layout_kernel>& core() { return m_core; }
@@ -606,6 +601,28 @@ public:
 
 private:
   void repoint() { m_core.tri.p = {{&m_sp[0].core(), &m_sp[1].core()}}; }
+
+  std::shared_ptr<const Overlay_cache> build_overlay(bool edge_images_only) const {
+    auto o = std::make_shared<Overlay_cache>();
+    if(is_compatible()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const internal::Triangulation& A = m_sp[0].core().intrinsic();
+      std::vector<int> vb(A.vertices_capacity(), -1), hb(A.halfedges_capacity(), -1);
+      for(int v = 0; v < A.vertices_capacity(); ++v)
+        if(A.vertex_alive(v))
+          vb[v] = corresponding_vertex(0, v);
+      for(int h = 0; h < A.halfedges_capacity(); ++h)
+        if(A.edge_alive(h >> 1))
+          hb[h] = corresponding_halfedge(0, h);
+      internal::Overlay_builder<typename Traits::Layout_kernel> builder(m_sp[0].core(),
+                                                                        m_sp[1].core(), vb, hb);
+      o->error = builder.build(o->data, o->message, edge_images_only);
+      o->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    } else {
+      o->message = get_error_message(ERROR_NOT_COMPATIBLE);
+    }
+    return o;
+  }
 
   // maps p on side P to the other side through the overlay polygon containing it
   std::optional<Face_location> map_point(int P, const Face_location& p) const {
@@ -700,6 +717,7 @@ private:
   std::array<std::vector<Surface_point>, 2> m_built_from; // the images of the last initialize()
   mutable std::mutex m_overlay_mutex;
   mutable std::shared_ptr<const Overlay_cache> m_overlay;
+  mutable std::shared_ptr<const Overlay_cache> m_overlay_edge_images; // without polygons
 };
 
 } // namespace Compatible_intrinsic_triangulations

@@ -620,8 +620,8 @@ private:
   // and the fixed vertices do not change.
   void build_preconditioner(const Map_derivatives& D, const Images& x) {
     const int nk = m_n[0] + m_n[1];
-    const Overlay_data& ov = m_cit.overlay().data;
-    const bool have_images = m_cit.overlay_status() == OK;
+    const Overlay_data& ov = m_cit.overlay_edge_images().data;
+    const bool have_images = m_cit.overlay_edge_images().error == OK;
     m_S.assign(nk, Eigen::Matrix2d::Zero());
     m_S_unscaled = m_S;
     std::vector<Bilaplacian_assembler::Edge> edges;
@@ -1107,12 +1107,12 @@ private:
             prepare_system();
           }
         },
-        [&] { (void)m_cit.overlay(); });
+        [&] { (void)m_cit.overlay_edge_images(); });
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
     // without edge images (a failed overlay) P has another pattern
-    if(with_system && prepared_with_images != (m_cit.overlay_status() == OK) && with_P)
+    if(with_system && prepared_with_images != (m_cit.overlay_edge_images().error == OK) && with_P)
       prepare_system();
     m_stage_seconds[0] += seconds_since(t);
     const double E0 = m_cit.energy();

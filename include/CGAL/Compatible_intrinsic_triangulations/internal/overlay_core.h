@@ -200,8 +200,12 @@ public:
     , m_vertex_b(corresponding_vertex)
     , m_halfedge_b(corresponding_halfedge) {}
 
-  /// builds the overlay; on failure returns an error code and sets `message`
-  Error_code build(Overlay_data& out, std::string& message) {
+  /// builds the overlay; on failure returns an error code and sets `message`. With
+  /// `edge_images_only`, only the vertices (with the crossings inside intrinsic faces) and the
+  /// edge images are built, the same as in the whole overlay: no polygons, no point location
+  /// (the optimizer's preconditioner needs no more).
+  Error_code build(Overlay_data& out, std::string& message, bool edge_images_only = false) {
+    m_edge_images_only = edge_images_only;
     m_out = &out;
     out = Overlay_data();
     out.input = {{&input(0), &input(1)}};
@@ -224,7 +228,7 @@ public:
       if(T.face_alive(f) && !build_face(f, message))
         return ERROR_OVERLAY_FAILED;
     out.stage_seconds[1] = lap();
-    if(!build_point_location(message))
+    if(!edge_images_only && !build_point_location(message))
       return ERROR_OVERLAY_FAILED;
     out.stage_seconds[2] = lap();
     if(!build_edge_images(message))
@@ -610,6 +614,8 @@ private:
       cv.push_back(m_border[c.b1].vertex);
       m_stored_chords[c.side].push_back(Stored_chord{c.E, c.t0, begin, int(cv.size())});
     }
+    if(m_edge_images_only)
+      return true;
     // ---- planar graph: nodes 0..m-1 border, m..m+nx-1 crossings
     const int nn = m + nx;
     m_darts.clear();
@@ -987,6 +993,7 @@ private:
   };
 
   std::array<const Tri*, 2> m_sp;
+  bool m_edge_images_only = false;
   const std::vector<int>& m_vertex_b;
   const std::vector<int>& m_halfedge_b;
   Overlay_data* m_out = nullptr;
