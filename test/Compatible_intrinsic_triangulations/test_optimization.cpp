@@ -545,15 +545,14 @@ TEST_CASE("the block congruence equals the sparse product", "[optimization]") {
   CHECK((Eigen::MatrixXd(G) - reference).cwiseAbs().maxCoeff() <=
         1e-14 * reference.cwiseAbs().maxCoeff());
   // a pattern with a partial block is refused and left alone
-  std::vector<Eigen::Triplet<double>> partial = t;
-  partial.emplace_back(0, 2 * blocks - 1, 1.0);
-  Sparse P(N, N);
-  P.setFromTriplets(partial.begin(), partial.end());
-  if(P.coeff(1, 2 * blocks - 1) == 0 && P.coeff(0, 2 * blocks - 2) == 0) {
-    const Sparse before = P;
-    CHECK(!CIT::internal::congruence_by_blocks(P, A));
-    CHECK(Eigen::MatrixXd(P - before).cwiseAbs().maxCoeff() == 0);
-  }
+  Sparse P = H;
+  P.coeffRef(0, 2 * blocks - 1) += 1.0; // one entry of a block absent from H
+  P.coeffRef(1, 2 * blocks - 1) = 0.0;
+  P.prune([](int r, int c, double) { return !(r == 1 && c == 2 * blocks - 1); });
+  P.makeCompressed();
+  const Sparse before = P;
+  CHECK(!CIT::internal::congruence_by_blocks(P, A));
+  CHECK(Eigen::MatrixXd(P - before).cwiseAbs().maxCoeff() == 0);
 }
 
 TEST_CASE("a sparse sum with a kept pattern", "[optimization]") {
@@ -587,9 +586,10 @@ TEST_CASE("a sparse sum with a kept pattern", "[optimization]") {
   const Sparse& S2 = sum.evaluate({&A, &B, &C}, {1.0, 1.0, 1.0});
   CHECK((Eigen::MatrixXd(S2) - Eigen::MatrixXd(A + B + C)).cwiseAbs().maxCoeff() <= 1e-13);
   // a term with another pattern is refused
-  const Sparse D = random_symmetric(61);
-  if(D.nonZeros() != A.nonZeros())
-    CHECK(sum.evaluate({&D, &B, &C}, {1.0, 1.0, 1.0}).size() == 0);
+  Sparse D(N, N);
+  D.setIdentity();
+  REQUIRE(D.nonZeros() != A.nonZeros());
+  CHECK(sum.evaluate({&D, &B, &C}, {1.0, 1.0, 1.0}).size() == 0);
   // the Cholesky factorization analyzed on the pattern takes the values afterwards
   sum.set_terms({&A, &B});
   CIT::internal::Sparse_cholesky_with_kept_ordering chol;

@@ -576,12 +576,13 @@ private:
 
   // the edges of L (as pairs of variable vertices): the input edges of both sides whose ends
   // move, side 0's first (first_edge[s]: the first of side s, first_edge[2]: their number);
-  // none without edge images; input_edge: the input edge of each
-  void preconditioner_edges(const Map_derivatives& D,
-                            bool have_images,
-                            std::vector<Bilaplacian_assembler::Edge>& edges,
-                            std::array<int, 3>& first_edge,
-                            std::vector<int>& input_edge) const {
+  // none without edge images; input_edge: the input edge of each. The pattern of P is set for
+  // them (kept while they and the fixed vertices stay the same).
+  void set_preconditioner_layout(const Map_derivatives& D,
+                                 bool have_images,
+                                 std::vector<Bilaplacian_assembler::Edge>& edges,
+                                 std::array<int, 3>& first_edge,
+                                 std::vector<int>& input_edge) {
     edges.clear();
     input_edge.clear();
     first_edge = {{0, 0, 0}};
@@ -601,14 +602,6 @@ private:
         }
       }
     first_edge[2] = int(edges.size());
-  }
-
-  // the pattern of P for the derivatives D (fixed vertices) and whether edge images exist
-  void set_preconditioner_layout(const Map_derivatives& D, bool have_images) {
-    std::vector<Bilaplacian_assembler::Edge> edges;
-    std::array<int, 3> first_edge;
-    std::vector<int> input_edge;
-    preconditioner_edges(D, have_images, edges, first_edge, input_edge);
     const int nk = m_n[0] + m_n[1];
     if(!m_assembler.has_layout(nk, D.fixed, edges, m_n[0]))
       m_assembler.set_layout(nk, D.fixed, edges, m_n[0]);
@@ -627,7 +620,7 @@ private:
     std::vector<Bilaplacian_assembler::Edge> edges;
     std::array<int, 3> first_edge;
     std::vector<int> input_edge;
-    preconditioner_edges(D, have_images, edges, first_edge, input_edge);
+    set_preconditioner_layout(D, have_images, edges, first_edge, input_edge);
     std::vector<double> w(edges.size(), 0.0);
     std::vector<Eigen::Matrix2d> t(edges.size()), ti(edges.size());
     std::vector<Eigen::Matrix2d> G(nk, Eigen::Matrix2d::Zero());
@@ -676,8 +669,6 @@ private:
     run_beside(
         m_set.threads > 1, [&] { side(0); }, [&] { side(1); });
     m_transport_failures += failures[0] + failures[1];
-    if(!m_assembler.has_layout(nk, D.fixed, edges, m_n[0]))
-      m_assembler.set_layout(nk, D.fixed, edges, m_n[0]);
     m_assembler.assemble(w, t, ti, G, m_set.threads > 1, m_P);
   }
 
@@ -1095,15 +1086,17 @@ private:
       if(with_P)
         terms.back() = &m_P;
     };
-    bool prepared_with_images = false;
     run_beside(
         m_set.threads > 1,
         [&] {
           compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
           if(with_system) {
-            if(with_P) // the layout for edge images (the overlay is being built)
-              set_preconditioner_layout(D, true);
-            prepared_with_images = true;
+            if(with_P) { // the layout for edge images (the overlay is being built)
+              std::vector<Bilaplacian_assembler::Edge> edges;
+              std::array<int, 3> first_edge;
+              std::vector<int> input_edge;
+              set_preconditioner_layout(D, true, edges, first_edge, input_edge);
+            }
             prepare_system();
           }
         },
@@ -1111,8 +1104,8 @@ private:
     m_fixed = D.fixed;
     const Images x = images(m_cit);
     build_preconditioner(D, x);
-    // without edge images (a failed overlay) P has another pattern
-    if(with_system && prepared_with_images != (m_cit.overlay_edge_images().error == OK) && with_P)
+    // without edge images (a failed overlay) P has another pattern than the one prepared
+    if(with_P && m_cit.overlay_edge_images().error != OK)
       prepare_system();
     m_stage_seconds[0] += seconds_since(t);
     const double E0 = m_cit.energy();

@@ -338,7 +338,7 @@ private:
   {
     int vertex = 0;
     int edge = -1;      // -1 for the vertex itself
-    bool first = false; // whether the ring's vertex is the edge's first vertex
+    bool first = false; // whether the ring's owner is the edge's first vertex
   };
 
   bool m_ready = false, m_split_independent = false;
