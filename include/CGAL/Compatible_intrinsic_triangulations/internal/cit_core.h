@@ -360,15 +360,18 @@ public:
 
   // ------------------------------------------------------------------ flips
   bool adjacent(int side, int u, int v) const {
+    // the two stars walked together: the walk ends within the smaller one
     const Triangulation& t = T(side);
-    const int h0 = t.vertex_halfedge[u];
-    int h = h0;
-    do {
-      if(t.target(h) == v)
+    const int hu0 = t.vertex_halfedge[u], hv0 = t.vertex_halfedge[v];
+    int hu = hu0, hv = hv0;
+    for(;;) {
+      if(t.target(hu) == v || t.target(hv) == u)
         return true;
-      h = t.ccw(h);
-    } while(h != h0);
-    return false;
+      hu = t.ccw(hu);
+      hv = t.ccw(hv);
+      if(hu == hu0 || hv == hv0)
+        return false;
+    }
   }
   /// the CIT flippability rule: geometric test, endpoint degrees >= 4, no duplicate edge
   bool flippable(int side, int e) const {
@@ -377,7 +380,7 @@ public:
     const int k = t.target(t.next(h)), l = t.target(t.next(h ^ 1));
     if(k == l || t.source(h) == t.target(h))
       return false;
-    if(t.degree(t.source(h)) < 4 || t.degree(t.target(h)) < 4)
+    if(!t.degree_at_least(t.source(h), 4) || !t.degree_at_least(t.target(h), 4))
       return false;
     if(adjacent(side, k, l))
       return false;
@@ -423,7 +426,7 @@ public:
     if(t.degree(u) + t.degree(w) - 4 < 3)
       return false;
     const int k = t.target(t.next(h)), l = t.target(t.next(h ^ 1));
-    return t.degree(k) >= 4 && t.degree(l) >= 4 && k != l;
+    return t.degree_at_least(k, 4) && t.degree_at_least(l, 4) && k != l;
   }
   /// link condition: u and w share exactly the two opposite vertices as neighbours
   bool link_condition(int side, int h) const {
@@ -1591,9 +1594,11 @@ public:
                                       min_angle_cosine_of(T(0), T(0).face(2 * e + 1)),
                                       min_angle_cosine_of(T(1), T(1).face(2 * eB)),
                                       min_angle_cosine_of(T(1), T(1).face(2 * eB + 1))});
-      const double after =
-          std::max(min_angle_cosine_after_flip(0, e), min_angle_cosine_after_flip(1, eB));
-      return after < before;
+      // max(a0, a1) < before fails when a0 >= before already: side 1 is then not laid out
+      const double a0 = min_angle_cosine_after_flip(0, e);
+      if(a0 >= before)
+        return false;
+      return std::max(a0, min_angle_cosine_after_flip(1, eB)) < before;
     });
   }
 

@@ -505,7 +505,7 @@ public:
     const int h = 2 * e;
     if(m_tri.face(h) == m_tri.face(h ^ 1))
       return false;
-    return m_tri.degree(m_tri.source(h)) > 1 && m_tri.degree(m_tri.target(h)) > 1;
+    return m_tri.degree_at_least(m_tri.source(h), 2) && m_tri.degree_at_least(m_tri.target(h), 2);
   }
 
   /// geometric flippability: the diamond is strictly convex (exact orientation predicates on
@@ -529,6 +529,10 @@ public:
   void flip(int e) {
     Vec2 pi_, pj, pk, pl;
     diamond_layout(e, pi_, pj, pk, pl);
+    flip(e, pk, pl);
+  }
+  /// the same with the opposite corners k and l of the diamond as laid out by diamond_layout()
+  void flip(int e, const Vec2& pk, const Vec2& pl) {
     const int h = 2 * e, t = 2 * e + 1;
     const int h1 = m_tri.next(h), h2 = m_tri.next(h1);
     const int t1 = m_tri.next(t), t2 = m_tri.next(t1);
@@ -580,7 +584,7 @@ public:
       diamond_layout(e, i, j, k, l);
       if(!left_turn(k, l, j) || !left_turn(l, k, i))
         continue; // round-off on a nearly degenerate diamond: leave it
-      flip(e);
+      flip(e, k, l);
       ++flips;
       for(int g :
           {m_tri.next(2 * e), m_tri.prev(2 * e), m_tri.next(2 * e + 1), m_tri.prev(2 * e + 1)}) {

@@ -132,6 +132,17 @@ struct Triangulation
     } while(h != h0);
     return d;
   }
+  /// whether degree(v) >= k, walking at most k outgoing halfedges
+  bool degree_at_least(int v, int k) const {
+    const int h0 = vertex_halfedge[v];
+    int h = h0;
+    for(int d = 1; d < k; ++d) {
+      h = ccw(h);
+      if(h == h0)
+        return false;
+    }
+    return true;
+  }
 
   /// position of `h` among the halfedges of its face, counted from the face's reference halfedge
   int index_in_face(int h) const {
