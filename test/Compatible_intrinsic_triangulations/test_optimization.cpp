@@ -6,6 +6,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/shifted_solve.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_blocks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
 
@@ -604,6 +605,72 @@ TEST_CASE("a sparse sum with a kept pattern", "[optimization]") {
   CHECK(!chol.set_values(C));
   CHECK(!chol.factorize_analyzed());
 #endif
+}
+
+TEST_CASE("shifted systems solved in one space built with the unshifted factorization",
+          "[optimization]") {
+  typedef Eigen::SparseMatrix<double> Sparse;
+  // K = H + w P as in the optimizer: H a grid Laplacian plus a diagonal, P a bilaplacian-like
+  // positive semidefinite matrix (Q^T Q for a grid difference Q)
+  const int n = 30, N = n * n;
+  auto id = [n](int i, int j) { return i * n + j; };
+  std::vector<Eigen::Triplet<double>> th, tq;
+  int row = 0;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j) {
+      th.emplace_back(id(i, j), id(i, j), 0.05 + 4.0);
+      for(const auto& d : {std::make_pair(1, 0), std::make_pair(0, 1)}) {
+        const int i2 = i + d.first, j2 = j + d.second;
+        if(i2 >= n || j2 >= n)
+          continue;
+        th.emplace_back(id(i, j), id(i2, j2), -1.0);
+        th.emplace_back(id(i2, j2), id(i, j), -1.0);
+        tq.emplace_back(row, id(i, j), 1.0);
+        tq.emplace_back(row, id(i2, j2), -1.0);
+        ++row;
+      }
+    }
+  Sparse H(N, N), Q(row, N);
+  H.setFromTriplets(th.begin(), th.end());
+  Q.setFromTriplets(tq.begin(), tq.end());
+  const Sparse P = Sparse(Q.transpose()) * Q;
+  const double w = 2.0;
+  const Sparse K = H + w * P;
+  CIT::internal::Sparse_cholesky_with_kept_ordering chol;
+  REQUIRE(chol.factorize(K));
+  auto solve = [&](const Eigen::VectorXd& v) { return chol.solve(v); };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd b(N);
+  for(int i = 0; i < N; ++i)
+    b[i] = u(rng);
+  const Eigen::VectorXd x0 = solve(b);
+  REQUIRE(x0.size() == N);
+  // the optimizer's shifts: the weights w 1.2^-1 and w 1.2, and a larger one
+  const std::vector<double> shifts = {w * (1 / 1.2 - 1), w * (1.2 - 1), 3 * w};
+  Eigen::MatrixXd X;
+  const std::vector<char> ok =
+      CIT::internal::shifted_solutions(K, P, b, x0, shifts, solve, 1e-12, 40, X);
+  REQUIRE(ok.size() == shifts.size());
+  REQUIRE(X.cols() == Eigen::Index(shifts.size()));
+  for(std::size_t j = 0; j < shifts.size(); ++j) {
+    const Sparse Kc = K + shifts[j] * P;
+    CHECK(ok[j]);
+    CHECK((b - Kc * X.col(Eigen::Index(j))).norm() <= 1e-12 * b.norm());
+    Eigen::SimplicialLDLT<Sparse> reference(Kc);
+    const Eigen::VectorXd x = reference.solve(b);
+    CHECK((X.col(Eigen::Index(j)) - x).norm() <= 1e-9 * x.norm());
+  }
+  // too few vectors for the large shift: reported, with the best solution found
+  const std::vector<char> short_of =
+      CIT::internal::shifted_solutions(K, P, b, x0, {3 * w}, solve, 1e-12, 1, X);
+  CHECK(!short_of[0]);
+  CHECK((b - Sparse(K + 3 * w * P) * X.col(0)).norm() < (b - Sparse(K + 3 * w * P) * x0).norm());
+  // a shift of 0 is solved by x0 itself; an x0 of the wrong size is refused
+  CHECK(CIT::internal::shifted_solutions(K, P, b, x0, {0.0}, solve, 1e-12, 5, X)[0]);
+  CHECK((X.col(0) - x0).norm() == 0);
+  CHECK(
+      !CIT::internal::shifted_solutions(K, P, b, Eigen::VectorXd(3), {0.5}, solve, 1e-12, 5, X)[0]);
 }
 
 TEST_CASE("ten optimizer steps on the vase lower the energy", "[optimization][data]") {

@@ -13,6 +13,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/parallel.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/shifted_solve.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_blocks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
 
@@ -897,75 +898,6 @@ private:
   }
 
   // ---------------------------------------------------------------- directions
-  // solves K_q x_q = b_q for the columns q of B by conjugate gradients preconditioned with the
-  // factorization M of a matrix close to every K_q (K_q = H + c_q wL P and M of H + wL P: the
-  // condition number of M^-1 K_q is at most max(c_q, 1/c_q)). The columns are iterated
-  // together, so that every application of M (a solve for all columns in one pass over the
-  // factor) serves all of them; K(V) applies K_q to column q of V. Each column follows its own
-  // iteration and is no longer updated once converged. Returns per column whether its relative
-  // residual reached `tolerance`.
-  template <class Solve, class Apply>
-  static std::vector<char> preconditioned_cg(const Apply& K,
-                                             const Solve& M,
-                                             const Eigen::MatrixXd& B,
-                                             Eigen::MatrixXd& X,
-                                             double tolerance,
-                                             int max_iterations) {
-    const Eigen::Index m = B.cols();
-    std::vector<char> ok(static_cast<std::size_t>(m), 0);
-    X = M(B);
-    if(X.rows() != B.rows() || X.cols() != m)
-      return ok;
-    Eigen::MatrixXd R = B - K(X);
-    Eigen::MatrixXd Z = M(R);
-    if(Z.rows() != B.rows() || Z.cols() != m)
-      return ok;
-    Eigen::MatrixXd P = Z;
-    const std::size_t columns = std::size_t(m);
-    std::vector<double> rz(columns, 0.0), bnorm(columns, 0.0);
-    std::vector<char> active(columns, 1);
-    for(Eigen::Index j = 0; j < m; ++j) {
-      rz[j] = R.col(j).dot(Z.col(j));
-      bnorm[j] = B.col(j).norm();
-    }
-    for(int it = 0;; ++it) {
-      bool any = false;
-      for(Eigen::Index j = 0; j < m; ++j)
-        if(active[j] && R.col(j).norm() <= tolerance * bnorm[j]) {
-          active[j] = 0;
-          ok[j] = 1;
-        } else if(active[j]) {
-          any = true;
-        }
-      if(!any || it == max_iterations)
-        break;
-      const Eigen::MatrixXd KP = K(P);
-      for(Eigen::Index j = 0; j < m; ++j) {
-        if(!active[j])
-          continue;
-        const double pKp = P.col(j).dot(KP.col(j));
-        if(!(pKp > 0)) {
-          active[j] = 0; // not positive definite along p: failed
-          continue;
-        }
-        const double alpha = rz[j] / pKp;
-        X.col(j) += alpha * P.col(j);
-        R.col(j) -= alpha * KP.col(j);
-      }
-      Z = M(R);
-      if(Z.rows() != B.rows() || Z.cols() != m)
-        return std::vector<char>(std::size_t(m), 0);
-      for(Eigen::Index j = 0; j < m; ++j) {
-        if(!active[j])
-          continue;
-        const double rz_new = R.col(j).dot(Z.col(j));
-        P.col(j) = Z.col(j) + (rz_new / rz[j]) * P.col(j);
-        rz[j] = rz_new;
-      }
-    }
-    return ok;
-  }
-
   // the smoothed gradient g + sum_k 2^-k g_k (paper Sec. 6.2, history newest first, already
   // transported to the current frames; the Hessian is smoothed alike in the system's terms)
   void smoothed_gradient(const Map_derivatives& D, Eigen::VectorXd& gs) const {
@@ -1131,7 +1063,7 @@ private:
     // ordering is kept). With history, a direction that is not a descent direction for the
     // current energy clears the history (as the reference).
     t = Clock::now();
-    Eigen::VectorXd gs;
+    Eigen::VectorXd gs, d0;
     const Sparse* K0 = nullptr;
     Eigen::SimplicialLDLT<Sparse> fallback;
     bool factorized = false, use_fallback = false, consistent = false;
@@ -1188,14 +1120,17 @@ private:
         }
         w.d = solve(Eigen::VectorXd(-gs));
       }
+      d0 = w.d; // before finish() sets the fixed variables
       finish(middle);
       if(usable[middle] || m_history.empty())
         break;
       m_history.clear();
       ++m_history_resets;
     }
-    // the other Laplacian weights by conjugate gradients preconditioned with the
-    // factorization (K = K0 + c P is close to K0)
+    // the other Laplacian weights: K = K0 + c P is close to K0, so that the solutions of the
+    // shifted systems are found in a small space built with the factorization of K0, the same
+    // for every shift (shifted_solutions(); conjugate gradients preconditioned with the
+    // factorization reach the same solutions with one solve per weight and iteration)
     auto other_directions = [&]() {
       const Eigen::Index m = Eigen::Index(others.size());
       std::vector<double> c(others.size());
@@ -1203,17 +1138,11 @@ private:
         searches[others[j]].d.resize(0);
         c[j] = wL * (std::pow(m_set.laplacian_weight_factor, ls[others[j]]) - 1);
       }
-      if(factorized && m > 0) {
-        auto K = [&](const Eigen::MatrixXd& V) -> Eigen::MatrixXd {
-          Eigen::MatrixXd KV = *K0 * V;
-          const Eigen::MatrixXd PV = m_P * V;
-          for(Eigen::Index j = 0; j < m; ++j)
-            KV.col(j) += c[j] * PV.col(j);
-          return KV;
-        };
-        const Eigen::MatrixXd B = (-gs).replicate(1, m);
+      if(factorized && m > 0 && d0.size() == gs.size()) {
         Eigen::MatrixXd X;
-        const std::vector<char> ok = preconditioned_cg(K, solve, B, X, 1e-12, 200);
+        const std::vector<char> ok = shifted_solutions(
+            *K0, m_P, Eigen::VectorXd(-gs), d0, c,
+            [&](const Eigen::VectorXd& v) { return solve(v); }, 1e-12, 20, X);
         for(Eigen::Index j = 0; j < m; ++j) {
           Search& w = searches[others[j]];
           if(ok[j]) {
@@ -1314,8 +1243,8 @@ private:
       run_all(all, run_search);
     } else {
       // the other directions are solved while the l = 0 search runs (without a build slot of
-      // their own: conjugate gradients take a fraction of one build, and holding a slot would
-      // keep the search's first builds on one thread)
+      // their own: two solves with the factor take a fraction of one build, and holding a slot
+      // would keep the search's first builds on one thread)
       run_beside(
           m_set.threads > 1, [&] { run_search(middle); }, [&] { other_directions(); });
       if(searches[middle].ok) {
