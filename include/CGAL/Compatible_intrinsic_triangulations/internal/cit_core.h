@@ -782,8 +782,14 @@ public:
   std::vector<Flat_polygon> flat_polygons(int side) const {
     std::vector<Flat_polygon> out;
     const Triangulation& t = T(side);
-    const std::vector<char> compatible = face_compatibility(side);
-    std::vector<char> taken(compatible.size(), 0);
+    // the compatibility of the faces the patches reach (they are few and small), not of all
+    std::vector<signed char> known(t.faces_capacity(), -1);
+    auto compatible = [&](int f) {
+      if(known[f] < 0)
+        known[f] = t.face_alive(f) && is_face_compatible(side, f);
+      return known[f] != 0;
+    };
+    std::vector<char> taken(t.faces_capacity(), 0);
     for(int e = 0; e < t.edges_capacity(); ++e) {
       if(!t.edge_alive(e) || is_compatible(side, e) || taken[t.face(2 * e)])
         continue;
@@ -954,10 +960,11 @@ public:
   }
 
   /// grows a patch of non-compatible faces from `seed` (across edges, or around vertices)
+  template <class Compatible>
   Patch grow_patch(int side,
                    int seed,
                    bool vertex_adjacency,
-                   const std::vector<char>& compatible,
+                   const Compatible& compatible,
                    std::vector<char>& taken) const {
     const Triangulation& t = T(side);
     Patch P;
@@ -970,7 +977,7 @@ public:
       P.faces.push_back(f);
       for(int h : t.face_halfedges(f)) {
         auto visit = [&](int g) {
-          if(!compatible[g] && !taken[g]) {
+          if(!compatible(g) && !taken[g]) {
             taken[g] = 1;
             stack.push_back(g);
           }
@@ -1078,8 +1085,10 @@ public:
       const int fB = T(1).face(hB);
       if(cB[fB] || takenA[t.face(hA)] || takenB[fB])
         continue;
-      Patch PA = grow_patch(0, t.face(hA), vertex_adjacency, cA, takenA);
-      Patch PB = grow_patch(1, fB, vertex_adjacency, cB, takenB);
+      Patch PA = grow_patch(
+          0, t.face(hA), vertex_adjacency, [&](int f) { return cA[f] != 0; }, takenA);
+      Patch PB = grow_patch(
+          1, fB, vertex_adjacency, [&](int f) { return cB[f] != 0; }, takenB);
       pairs.emplace_back(std::move(PA), std::move(PB));
     }
     return pairs;
