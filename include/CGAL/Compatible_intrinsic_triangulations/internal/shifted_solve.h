@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <vector>
 
 namespace CGAL {
@@ -52,7 +53,8 @@ std::vector<char> shifted_solutions(const Eigen::SparseMatrix<double>& K,
   const Eigen::VectorXd Px0 = P * x0;
   // the residual of shift c at x0 + V y is r0 - c P x0 - (K V + c P V) y
   auto residual_at_x0 = [&](double c) -> Eigen::VectorXd { return r0 - c * Px0; };
-  Eigen::MatrixXd V(n, max_vectors), KV(n, max_vectors), PV(n, max_vectors);
+  // the space grows a few columns at a time (two vectors are typical, `max_vectors` a bound)
+  Eigen::MatrixXd V, KV, PV;
   int k = 0;
   // appends the part of v orthogonal to the vectors so far (two Gram-Schmidt passes); false if
   // nothing new is left
@@ -66,6 +68,11 @@ std::vector<char> shifted_solutions(const Eigen::SparseMatrix<double>& K,
     const double after = v.norm();
     if(!(after > 1e-12 * before))
       return false;
+    if(k == V.cols()) {
+      const Eigen::Index columns = std::min<Eigen::Index>(max_vectors, k + 4);
+      for(Eigen::MatrixXd* M : {&V, &KV, &PV})
+        M->conservativeResize(n, columns);
+    }
     V.col(k) = v / after;
     KV.col(k) = K * V.col(k);
     PV.col(k) = P * V.col(k);
