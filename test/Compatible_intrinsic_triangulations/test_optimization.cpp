@@ -591,6 +591,8 @@ TEST_CASE("a sparse sum with a kept pattern", "[optimization]") {
   D.setIdentity();
   REQUIRE(D.nonZeros() != A.nonZeros());
   CHECK(sum.evaluate({&D, &B, &C}, {1.0, 1.0, 1.0}).size() == 0);
+  // and the sum stays empty, even for the former terms, until the terms are set again
+  CHECK(sum.evaluate({&A, &B, &C}, {1.0, 1.0, 1.0}).size() == 0);
   // the Cholesky factorization analyzed on the pattern takes the values afterwards
   sum.set_terms({&A, &B});
   CIT::internal::Sparse_cholesky_with_kept_ordering chol;

@@ -195,7 +195,8 @@ public:
     compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
     m_fixed = D.fixed;
     const Images x = images(m_cit);
-    build_preconditioner(D, x);
+    Preconditioner_layout layout;
+    build_preconditioner(D, x, layout);
     std::vector<double> rotation;
     if(!displace(x, d, s, moved, &rotation))
       return false;
@@ -577,13 +578,24 @@ private:
 
   // the edges of L (as pairs of variable vertices): the input edges of both sides whose ends
   // move, side 0's first (first_edge[s]: the first of side s, first_edge[2]: their number);
-  // none without edge images; input_edge: the input edge of each. The pattern of P is set for
-  // them (kept while they and the fixed vertices stay the same).
+  // none without edge images; input_edge: the input edge of each
+  struct Preconditioner_layout
+  {
+    std::vector<Bilaplacian_assembler::Edge> edges;
+    std::array<int, 3> first_edge{{0, 0, 0}};
+    std::vector<int> input_edge;
+    bool prepared = false, with_images = false;
+  };
+  // sets `layout` for the current step, and the pattern of P for its edges (kept while they
+  // and the fixed vertices stay the same)
   void set_preconditioner_layout(const Map_derivatives& D,
                                  bool have_images,
-                                 std::vector<Bilaplacian_assembler::Edge>& edges,
-                                 std::array<int, 3>& first_edge,
-                                 std::vector<int>& input_edge) {
+                                 Preconditioner_layout& layout) {
+    std::vector<Bilaplacian_assembler::Edge>& edges = layout.edges;
+    std::array<int, 3>& first_edge = layout.first_edge;
+    std::vector<int>& input_edge = layout.input_edge;
+    layout.prepared = true;
+    layout.with_images = have_images;
     edges.clear();
     input_edge.clear();
     first_edge = {{0, 0, 0}};
@@ -611,17 +623,20 @@ private:
   // S (metric), M (mass) and the preconditioner P = (S L)^T M (S L) + D of the current CIT;
   // the two sides (their own rows and columns) on two threads when there are several. P is
   // assembled into the pattern of the first step (see Bilaplacian_assembler): the input edges
-  // and the fixed vertices do not change.
-  void build_preconditioner(const Map_derivatives& D, const Images& x) {
+  // and the fixed vertices do not change. `layout`: the one prepared for this step, if any (set
+  // here otherwise, or if it was prepared for edge images the overlay could not give).
+  void
+  build_preconditioner(const Map_derivatives& D, const Images& x, Preconditioner_layout& layout) {
     const int nk = m_n[0] + m_n[1];
     const Overlay_data& ov = m_cit.overlay_edge_images().data;
     const bool have_images = m_cit.overlay_edge_images().error == OK;
     m_S.assign(nk, Eigen::Matrix2d::Zero());
     m_S_unscaled = m_S;
-    std::vector<Bilaplacian_assembler::Edge> edges;
-    std::array<int, 3> first_edge;
-    std::vector<int> input_edge;
-    set_preconditioner_layout(D, have_images, edges, first_edge, input_edge);
+    if(!layout.prepared || layout.with_images != have_images)
+      set_preconditioner_layout(D, have_images, layout);
+    const std::vector<Bilaplacian_assembler::Edge>& edges = layout.edges;
+    const std::array<int, 3>& first_edge = layout.first_edge;
+    const std::vector<int>& input_edge = layout.input_edge;
     std::vector<double> w(edges.size(), 0.0);
     std::vector<Eigen::Matrix2d> t(edges.size()), ti(edges.size());
     std::vector<Eigen::Matrix2d> G(nk, Eigen::Matrix2d::Zero());
@@ -998,6 +1013,7 @@ private:
     const bool with_system = !first_order;
     const bool with_P = with_system && wL != 0;
     bool analyzed = false;
+    Preconditioner_layout layout; // of P, prepared beside the overlay when P is needed
     std::vector<const Sparse*> terms;
     std::vector<double> weights;
     auto prepare_system = [&]() {
@@ -1023,19 +1039,15 @@ private:
         [&] {
           compute_map_derivatives(m_cit.core(), m_set.hessian_projection_value, D, m_set.threads);
           if(with_system) {
-            if(with_P) { // the layout for edge images (the overlay is being built)
-              std::vector<Bilaplacian_assembler::Edge> edges;
-              std::array<int, 3> first_edge;
-              std::vector<int> input_edge;
-              set_preconditioner_layout(D, true, edges, first_edge, input_edge);
-            }
+            if(with_P) // the layout for edge images (the overlay is being built)
+              set_preconditioner_layout(D, true, layout);
             prepare_system();
           }
         },
         [&] { (void)m_cit.overlay_edge_images(); });
     m_fixed = D.fixed;
     const Images x = images(m_cit);
-    build_preconditioner(D, x);
+    build_preconditioner(D, x, layout);
     // without edge images (a failed overlay) P has another pattern than the one prepared
     if(with_P && m_cit.overlay_edge_images().error != OK)
       prepare_system();

@@ -139,20 +139,22 @@ public:
   const Sparse& pattern() const { return m_sum; }
 
   /// the sum of weights[q] times terms[q], matrices with the patterns of the terms given to
-  /// `set_terms()` (for instance the same matrices with new values); empty if a size differs
+  /// `set_terms()` (for instance the same matrices with new values). A term whose number of
+  /// entries differs is refused: the sum is then empty, and so is every later one until the
+  /// next `set_terms()`.
   const Sparse& evaluate(const std::vector<const Sparse*>& terms,
                          const std::vector<double>& weights) {
-    double* v = m_sum.valuePtr();
-    std::fill(v, v + m_sum.nonZeros(), 0.0);
-    if(terms.size() != m_position.size() || weights.size() != terms.size()) {
+    bool same = terms.size() == m_position.size() && weights.size() == terms.size();
+    for(std::size_t q = 0; same && q < terms.size(); ++q)
+      same = std::size_t(terms[q]->nonZeros()) == m_position[q].size() && terms[q]->isCompressed();
+    if(!same) {
+      // the positions refer to the pattern being dropped
+      m_position.clear();
       m_sum.resize(0, 0);
       return m_sum;
     }
-    for(std::size_t q = 0; q < terms.size(); ++q)
-      if(std::size_t(terms[q]->nonZeros()) != m_position[q].size() || !terms[q]->isCompressed()) {
-        m_sum.resize(0, 0);
-        return m_sum;
-      }
+    double* v = m_sum.valuePtr();
+    std::fill(v, v + m_sum.nonZeros(), 0.0);
     for(std::size_t q = 0; q < terms.size(); ++q) {
       const double* tv = terms[q]->valuePtr();
       const std::vector<int>& pos = m_position[q];
