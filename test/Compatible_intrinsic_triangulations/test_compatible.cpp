@@ -505,3 +505,68 @@ TEST_CASE("the id and edge hash maps agree with std::unordered_map", "[compatibl
   CHECK(dense.find(1000) == dense.end());
   CHECK(dense.count(999) == 1);
 }
+
+TEST_CASE("straight patch corners count as reflex in the merge patterns", "[compatible]") {
+  // images moved within their faces, half of them onto an input edge: the patch boundaries
+  // then often run along input edges through inserted vertices, whose corners are straight up
+  // to rounding. With the reference's rule (at least pi: tolerance 0) many of these quads stay
+  // incompatible; with the default tolerance they are merged by pattern 1.
+  int built_reference = 0, built_default = 0, cases = 0;
+  long pattern1_reference = 0, pattern1_default = 0;
+  for(int genus = 0; genus < 2; ++genus)
+    for(double noise : {0.05, 0.1, 0.2})
+      for(unsigned seed = 1; seed <= 6; ++seed) {
+        Mesh a, b;
+        auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+        auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+        CIT::Demo_pair_options o;
+        o.target_faces = 2000;
+        if(genus == 0)
+          CIT::make_demo_pair_genus0(a, b, a_img, b_img, o);
+        else
+          CIT::make_demo_pair_genus1(a, b, a_img, b_img, o);
+        std::mt19937 gen(seed);
+        std::uniform_real_distribution<double> shift(-noise, noise), coin(0, 1);
+        auto scramble = [&](const Mesh& m,
+                            Mesh::Property_map<Mesh::Vertex_index, Cit::Face_location>& img) {
+          for(auto v : vertices(m)) {
+            std::array<double, 3>& w = img[v].second;
+            if(*std::max_element(w.begin(), w.end()) > 0.999)
+              continue; // a vertex-to-vertex image stays (its partner's image is mutual)
+            std::array<double, 3> moved = w;
+            for(double& x : moved)
+              x = std::max(0.0, x + shift(gen));
+            if(coin(gen) < 0.5)
+              *std::min_element(moved.begin(), moved.end()) = 0; // onto an input edge
+            if(std::count(moved.begin(), moved.end(), 0.0) > 1)
+              continue; // never onto a vertex
+            const double sum = moved[0] + moved[1] + moved[2];
+            for(int c = 0; c < 3; ++c)
+              w[c] = moved[c] / sum;
+          }
+        };
+        scramble(a, a_img);
+        scramble(b, b_img);
+        for(double tolerance : {0.0, CIT::Initialization_options().straight_angle_tolerance}) {
+          Cit cit(a, b);
+          CIT::Initialization_options io;
+          io.straight_angle_tolerance = tolerance;
+          const CIT::Error_code ec = cit.initialize(a_img, b_img, io);
+          INFO("genus " << genus << " noise " << noise << " seed " << seed << " tolerance "
+                        << tolerance << ": " << cit.message());
+          require_valid(cit.triangulation(0));
+          require_valid(cit.triangulation(1));
+          if(ec == CIT::OK)
+            REQUIRE(cit.is_valid(a_img, b_img));
+          (tolerance == 0 ? built_reference : built_default) += ec == CIT::OK;
+          (tolerance == 0 ? pattern1_reference : pattern1_default) +=
+              cit.statistics().merge_patterns[0];
+        }
+        ++cases;
+      }
+  WARN(cases << " scrambled pairs with images on edges: CITs built " << built_reference
+             << " with the reference's rule, " << built_default << " with straight corners as "
+             << "reflex; pattern-1 merges " << pattern1_reference << " and " << pattern1_default);
+  REQUIRE(built_default >= built_reference + cases / 4);
+  REQUIRE(pattern1_default > pattern1_reference);
+}

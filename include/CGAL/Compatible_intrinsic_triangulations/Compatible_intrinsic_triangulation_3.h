@@ -46,6 +46,13 @@ struct Initialization_options
   double zero_weight = 1e-12;
   /// relative area margin of every flip (see `Signpost_tolerances`)
   double flip_min_relative_area = 1e-6;
+  /// the merge patterns of the repair stage treat a patch corner as reflex when its angle is at
+  /// least \f$\pi\f$ minus this (in the normalized angle, see the user manual): a corner that
+  /// is straight up to rounding, such as an image on an input edge with the patch boundary
+  /// along that edge, then counts as reflex, which it is for the purpose of the patterns (the
+  /// other diagonal of its quad is degenerate). 0: the rule of the reference, at least
+  /// \f$\pi\f$, which leaves such patches incompatible
+  double straight_angle_tolerance = 1e-9;
   /// threads for the insertion of the images and the Delaunay flips (the two models are
   /// processed at once with 2 or more); the result does not depend on it
   int threads = 1;
@@ -206,6 +213,7 @@ public:
     c.tri.p = p;
     c.flip_eps = options.flip_min_relative_area;
     c.snap_threshold = options.snap_threshold;
+    c.straight_angle_tolerance = options.straight_angle_tolerance;
     for(int s = 0; s < 2; ++s) {
       c.n[s] = m_sp[s].number_of_original_vertices();
       c.id[s].assign(c.n[s], -1);

@@ -394,7 +394,8 @@ public:
   /// collapses the edge of `h` into its source: the target (an inserted vertex) disappears and
   /// its other edges are re-attached to the source, whose location and angle sum are unchanged.
   /// Refused if the re-attached fan would fold (exact orientation test in the target's flat
-  /// one-ring). With `check_only` nothing changes.
+  /// one-ring) or if the lengths it would store break the strict triangle inequality in a new
+  /// face (a nearly flat one). With `check_only` nothing changes.
   Error_code collapse_edge(Index h, bool check_only = false) {
     return m_core.collapse(h, check_only);
   }
@@ -403,7 +404,8 @@ public:
   /// the end of the tangent vector `d` (rescaled tangent space of `v`) takes the edges strictly
   /// between `hA` and `hB` on the side of `d`, and is joined to `v` and to the targets of
   /// `hA` and `hB`. Returns the new halfedge from `v` to the new vertex, or `null_index()` if
-  /// the split would fold a triangle (`error` then receives the reason).
+  /// the split would fold a triangle or store lengths breaking the strict triangle inequality
+  /// (`error` then receives the reason).
   Index
   split_vertex(Index hA, Index hB, const std::array<double, 2>& d, Error_code* error = nullptr) {
     const Index v = source(hA);
@@ -413,7 +415,8 @@ public:
   }
 
   /// moves inserted vertex `v` to the intrinsic point `p`, which must lie in a face incident to
-  /// `v` or on an edge incident to `v`. Refused if a triangle of the star would fold. The
+  /// `v` or on an edge incident to `v`. Refused if a triangle of the star would fold or get
+  /// lengths breaking the strict triangle inequality. The
   /// location and signposts of `v` are re-traced.
   Error_code relocate_vertex(Index v, const Surface_point& p, bool check_only = false) {
     return m_core.relocate(v, p, check_only);

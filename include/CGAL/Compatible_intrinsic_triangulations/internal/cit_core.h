@@ -199,6 +199,9 @@ public:
   std::array<double, 2> area_scale{{1, 1}}; // 1 / sqrt(total area)
   Cit_statistics stats;
   double flip_eps = 1e-6;
+  /// the merge patterns count a patch corner whose normalized angle is below pi by less than
+  /// this as reflex (see is_reflex)
+  double straight_angle_tolerance = 1e-9;
   double snap_threshold = 0.005;
   bool valid = false;
 
@@ -935,6 +938,16 @@ public:
     }
   };
 
+  /// whether v is reflex in the patch P for the merge patterns: its normalized angle is at least
+  /// pi, or below pi by less than `straight_angle_tolerance`. Such a corner is straight up to
+  /// rounding (typically an image inserted on an input edge, with the patch boundary along that
+  /// edge): the diagonal that does not start at it would make a degenerate triangle, so it is
+  /// treated as reflex. (The reference requires at least pi, and leaves such patches.)
+  bool is_reflex(const Patch& P, int v) const {
+    const auto it = P.normalized_angle.find(v);
+    return it != P.normalized_angle.end() && it->second >= pi - straight_angle_tolerance;
+  }
+
   /// whether every element of the patch is still alive
   bool is_alive(const Patch& P) const {
     const Triangulation& t = T(P.side);
@@ -1233,12 +1246,12 @@ public:
     if(PA.interior_vertices.empty()) {
       int a = null_index, b = null_index, na = 0, nb = 0;
       for(int v : PA.boundary_vertices)
-        if(PA.normalized_angle[v] >= pi) {
+        if(is_reflex(PA, v)) {
           a = v;
           ++na;
         }
       for(int v : PB.boundary_vertices)
-        if(PB.normalized_angle[v] >= pi) {
+        if(is_reflex(PB, v)) {
           b = v;
           ++nb;
         }
@@ -1326,12 +1339,10 @@ public:
         if(!A.edge_alive(e))
           continue;
         const int u = A.source(2 * e), w = A.target(2 * e);
-        const double au = PA.normalized_angle[u], aw = PA.normalized_angle[w];
         const int uB = vertex_with_id_like(0, u, 1), wB = vertex_with_id_like(0, w, 1);
         if(uB == null_index || wB == null_index)
           continue;
-        const double bu = PB.normalized_angle[uB], bw = PB.normalized_angle[wB];
-        if(!(au >= pi && aw >= pi && bu >= pi && bw >= pi))
+        if(!(is_reflex(PA, u) && is_reflex(PA, w) && is_reflex(PB, uB) && is_reflex(PB, wB)))
           continue;
         if(partner_edge(0, e) == null_index) {
           // flip the B edge whose opposite vertices are u and w

@@ -496,6 +496,12 @@ public:
   }
 
   static Point_2 P(const Vec2& v) { return Point_2(v.x, v.y); }
+  /// the strict triangle inequality of three lengths: the invariant of every face. An operation
+  /// checks it on the lengths it would store, since a triangle whose layout is a strict left turn
+  /// may still round to lengths that violate it when it is nearly flat
+  static bool strict_triangle(double a, double b, double c) {
+    return a < b + c && b < a + c && c < a + b;
+  }
   static bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
     return typename LayoutKernel::Orientation_2()(P(a), P(b), P(c)) == CGAL::LEFT_TURN;
   }
@@ -856,6 +862,20 @@ public:
     for(int k = 1; k < m; ++k)
       if(m_tri.target(spokes[k]) == u)
         return ERROR_INFEASIBLE_OPERATION; // would create a self-edge at u
+    {
+      // the lengths of u's new spokes (to b and a: those of the kept edges u-b and u-a)
+      auto spoke_length = [&](int k) {
+        if(k == 1)
+          return m_tri.length(m_tri.next(hp));
+        if(k == m - 1)
+          return m_tri.length(m_tri.next(m_tri.next(h)));
+        return (pos[k] - pos[0]).norm();
+      };
+      for(int k = 1; k + 1 < m; ++k)
+        if(!strict_triangle(spoke_length(k), spoke_length(k + 1),
+                            m_tri.length(m_tri.next(spokes[k]))))
+          return ERROR_INFEASIBLE_OPERATION;
+    }
     if(check_only)
       return OK;
 
@@ -958,6 +978,15 @@ public:
         return fail(ERROR_INFEASIBLE_OPERATION);
     if(!left_turn(Vec2(0, 0), pos.front(), p) || !left_turn(Vec2(0, 0), p, pos.back()))
       return fail(ERROR_INFEASIBLE_OPERATION);
+    // the faces of the lengths to be stored: the fan's around the new vertex, and the two new
+    // faces at v
+    for(std::size_t k = 0; k + 1 < fan.size(); ++k)
+      if(!strict_triangle((pos[k] - p).norm(), (pos[k + 1] - p).norm(),
+                          m_tri.length(m_tri.next(fan[k]))))
+        return fail(ERROR_INFEASIBLE_OPERATION);
+    if(!strict_triangle(p.norm(), m_tri.length(hA), (pos.front() - p).norm()) ||
+       !strict_triangle(p.norm(), m_tri.length(hB), (pos.back() - p).norm()))
+      return fail(ERROR_INFEASIBLE_OPERATION);
 
     const int K = int(fan.size()) - 1; // fan faces 0 .. K-1
     std::vector<int> mid(K), in(K), fan_face(K);
@@ -1050,7 +1079,9 @@ public:
     if(!found)
       return ERROR_INFEASIBLE_OPERATION;
     for(int k = 0; k < m; ++k)
-      if(!left_turn(r, pos[k], pos[(k + 1) % m]))
+      if(!left_turn(r, pos[k], pos[(k + 1) % m]) ||
+         !strict_triangle((pos[k] - r).norm(), (pos[(k + 1) % m] - r).norm(),
+                          m_tri.length(m_tri.next(spokes[k]))))
         return ERROR_INFEASIBLE_OPERATION;
     if(check_only)
       return OK;
