@@ -3,6 +3,7 @@
 // Benchmark of the map optimizer (paper Sec. 6). Prints one JSON document:
 // {"benchmark": "optimize", "results": [{"case", "faces_a", "faces_b", "steps", "status",
 //  "energy_initial", "energy_final", "step_seconds_median", "cit_builds_per_step_median",
+//  "cit_builds", "cit_builds_failed" (totals; failed: trials without a CIT),
 //  "seconds"}, ...]}.
 //
 // Usage: bench_optimize [--data-dir DIR] [--steps N] [--threads T] [--sizes 50000]
@@ -71,7 +72,9 @@ void run(
      << CIT::to_string(rep.status) << "\", \"energy_initial\": " << E0
      << ", \"energy_final\": " << cit.energy()
      << ", \"step_seconds_median\": " << median(step_seconds)
-     << ", \"cit_builds_per_step_median\": " << median(builds) << ", \"threads\": " << threads
+     << ", \"cit_builds_per_step_median\": " << median(builds)
+     << ", \"cit_builds\": " << rep.cit_builds
+     << ", \"cit_builds_failed\": " << rep.failed_cit_builds << ", \"threads\": " << threads
      << ", \"mode_switches\": " << rep.mode_switches
      << ", \"energy_flips_from_step\": " << rep.energy_flips_from_step
      << ", \"energy_before_energy_flips\": "

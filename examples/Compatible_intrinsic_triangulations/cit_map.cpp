@@ -527,6 +527,7 @@ output files (in DIR):
                         optimization       steps (accepted), converged, status ("converged" |
                                            "max_steps" | "cancelled" | "not_compatible"),
                                            mode_switches, cit_builds (line-search trials),
+                                           cit_builds_failed (trials without a CIT),
                                            history_resets, transport_failures (frame transports
                                            that fell back to the identity),
                                            energy_flips_from_step (the step after which the
@@ -1735,6 +1736,7 @@ Run_result run_pair(const Pair_inputs& in,
     o["status"] = CIT::to_string(r.status);
     o["mode_switches"] = r.mode_switches;
     o["cit_builds"] = r.cit_builds;
+    o["cit_builds_failed"] = r.failed_cit_builds;
     o["history_resets"] = r.history_resets;
     o["transport_failures"] = r.transport_failures;
     o["energy_flips_from_step"] =

@@ -743,6 +743,8 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
     CIT::Initialization_options io;
     io.fix_anchors = anchored != 0;
+    // a tolerance other than the default, which the checkpoint must carry over
+    io.straight_angle_tolerance = anchored ? 0.0 : 1e-7;
     const std::string file = std::string("cit_checkpoint_test_") + char('0' + anchored) + ".txt";
     // uninterrupted: 10 steps
     Cit whole(p.a, p.b);
@@ -775,6 +777,11 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     REQUIRE(second.energy() == Approx(whole.energy()).epsilon(1e-12));
     REQUIRE(r_second.history_resets == r_whole.history_resets);
     REQUIRE(r_second.transport_failures == r_whole.transport_failures);
+    REQUIRE(r_second.cit_builds == r_whole.cit_builds);
+    REQUIRE(r_second.failed_cit_builds == r_whole.failed_cit_builds);
+    REQUIRE(r_whole.failed_cit_builds <= r_whole.cit_builds);
+    REQUIRE(second.initialization_options().straight_angle_tolerance ==
+            io.straight_angle_tolerance);
     if(anchored)
       for(int v = 0; v < second.triangulation(0).number_of_original_vertices(); ++v)
         REQUIRE(second.vertex_kind(0, v) == whole.vertex_kind(0, v));

@@ -124,8 +124,10 @@ struct Optimization_report
   int steps = 0;                  ///< accepted steps
   int mode_switches = 0;          ///< switches between second- and first-order mode
   int cit_builds = 0;             ///< CITs built in total
-  double seconds = 0;             ///< total time
-  int history_resets = 0;         ///< times the temporal-smoothing history was cleared
+  /// of `cit_builds`: the trials whose CIT could not be built (infeasible steps)
+  int failed_cit_builds = 0;
+  double seconds = 0;     ///< total time
+  int history_resets = 0; ///< times the temporal-smoothing history was cleared
   /// frame transports (of the preconditioner along the input edges' images, or of the history
   /// along an image's path) that could not be followed and fell back to the identity
   int transport_failures = 0;

@@ -129,9 +129,11 @@ public:
       }
       const double E0 = m_cit.energy();
       m_builds = 0;
+      m_failed_builds = 0;
       double step_size = 0;
       const bool accepted = step(first_order, wL, step_size);
       report.cit_builds += m_builds;
+      report.failed_cit_builds += m_failed_builds;
       if(accepted) {
         ++report.steps;
         Optimization_step r;
@@ -278,7 +280,7 @@ private:
         return false;
       }
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 5\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+      os << "cit-optimizer-checkpoint 6\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
          << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
@@ -287,6 +289,8 @@ private:
       write_hex(os, o.flip_min_relative_area);
       os << ' ';
       write_hex(os, o.energy_flip_margin);
+      os << ' ';
+      write_hex(os, o.straight_angle_tolerance);
       os << "\nenergy_flips " << report.energy_flips_from_step << ' ';
       write_hex(os, report.energy_before_energy_flips);
       os << "\nstate " << report.steps << ' ';
@@ -295,7 +299,7 @@ private:
       write_hex(os, m_smax);
       os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
          << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << ' '
-         << m_transport_failures << '\n';
+         << m_transport_failures << ' ' << report.failed_cit_builds << '\n';
       // the fill-reducing ordering of the factorizations (with the flops it gave), so that the
       // resumed run factorizes alike
       const std::vector<int>& ordering = m_cholesky.ordering();
@@ -367,9 +371,10 @@ private:
     std::string tag;
     int version = 0;
     // version 3 adds the transport failures to the state line, version 4 the ordering line,
-    // version 5 the energy flip margin to the options and the energy_flips line
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 5)
-      return bad("not an optimizer checkpoint (versions 2 to 5)");
+    // version 5 the energy flip margin to the options and the energy_flips line, version 6 the
+    // straight-angle tolerance to the options and the failed builds to the state line
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 6)
+      return bad("not an optimizer checkpoint (versions 2 to 6)");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -383,8 +388,11 @@ private:
        !read_hex(is, o.zero_weight) || !read_hex(is, o.flip_min_relative_area))
       return bad("bad options line");
     o.fix_anchors = anchors != 0;
+    // written before the tolerance existed: the reference's rule, which that code followed
+    o.straight_angle_tolerance = 0;
     if(version >= 5) {
-      if(!read_hex(is, o.energy_flip_margin))
+      if(!read_hex(is, o.energy_flip_margin) ||
+         (version >= 6 && !read_hex(is, o.straight_angle_tolerance)))
         return bad("bad options line");
       if(!(is >> tag >> report.energy_flips_from_step) || tag != "energy_flips" ||
          !read_hex(is, report.energy_before_energy_flips))
@@ -395,7 +403,8 @@ private:
        !read_hex(is, m_smax) ||
        !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
          report.cit_builds >> m_history_resets) ||
-       (version >= 3 && !(is >> m_transport_failures)))
+       (version >= 3 && !(is >> m_transport_failures)) ||
+       (version >= 6 && !(is >> report.failed_cit_builds)))
       return bad("bad state line");
     st.first_order = first_order != 0;
     std::vector<int> ordering;
@@ -783,6 +792,7 @@ private:
     double best_s = 0, best_E = std::numeric_limits<double>::infinity();
     double smax = 0;
     int builds = 0;
+    int failed_builds = 0;                                     // of builds: no CIT
     double s = 0, E = std::numeric_limits<double>::infinity(); // result
     Eigen::VectorXd d;
     double slope = 0;
@@ -805,8 +815,10 @@ private:
     ++w.builds;
     Initialization_options options = m_cit.initialization_options();
     options.threads = slot.has_second() ? 2 : 1;
-    if(w.trial->initialize_from_points(y, options) != OK)
+    if(w.trial->initialize_from_points(y, options) != OK) {
+      ++w.failed_builds;
       return std::numeric_limits<double>::infinity();
+    }
     return w.trial->energy();
   }
   // the Armijo condition for energy E at step s along w.d from energy E0 (false if infeasible)
@@ -1274,6 +1286,7 @@ private:
     int best = -1;
     for(std::size_t q = 0; q < ls.size(); ++q) {
       m_builds += searches[q].builds;
+      m_failed_builds += searches[q].failed_builds;
       if(searches[q].ok && (best < 0 || searches[q].E < searches[best].E))
         best = int(q);
     }
@@ -1318,6 +1331,7 @@ private:
   std::vector<std::unique_ptr<Cit>> m_spare_cits; // for the trials of the next step
   double m_smax = -1;
   int m_builds = 0;
+  int m_failed_builds = 0; // of m_builds: trials whose CIT could not be built
   int m_transport_failures = 0;
   int m_history_resets = 0;
   std::deque<History_entry> m_history; // newest first, in the frames of the current CIT
