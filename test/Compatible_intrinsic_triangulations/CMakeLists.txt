@@ -32,7 +32,8 @@ cit_add_test(test_overlay)
 # $<TARGET_FILE:cit_map> is resolved at generation time.
 if(CIT_BUILD_EXAMPLES)
   foreach(case help demo missing_mesh malformed_map cit_failed data_dir out_is_input landmarks
-               landmarks_fallback bad_landmarks overlay texture render optimize resume energy_flips)
+               landmarks_fallback bad_landmarks overlay texture render optimize resume energy_flips
+               interrupt)
     add_test(NAME cit_map:${case}
              COMMAND ${CMAKE_COMMAND} -DCIT_MAP=$<TARGET_FILE:cit_map>
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cit_map_tests -DCASE=${case}

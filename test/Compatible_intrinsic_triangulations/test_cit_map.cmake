@@ -540,6 +540,41 @@ elseif(CASE STREQUAL "optimize")
     expect_same_energy("${reloaded}" "${final}" "reloaded optimized images")
   endif()
 
+elseif(CASE STREQUAL "interrupt")
+  # Ctrl-C (SIGINT, sent by coreutils' timeout) during an optimization that would run much
+  # longer: cit_map stops after the current step, writes every output and exits with 0
+  find_program(TIMEOUT timeout)
+  if(NOT TIMEOUT)
+    message(STATUS "SKIPPED: no timeout program to send SIGINT")
+    return()
+  endif()
+  execute_process(COMMAND "${TIMEOUT}" --preserve-status -s INT 4 "${CIT_MAP}" --demo genus1
+                          --demo-faces 4000 --out "${dir}/out"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "timeout -s INT 4 cit_map --demo genus1 --demo-faces 4000\n  -> exit ${rc}\n"
+                 "  stdout: ${out}\n  stderr: ${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "expected exit status 0 after SIGINT, got ${rc}")
+  endif()
+  expect_match("${err}" "interrupted after step [0-9]+; writing the outputs" "stderr")
+  set(o "${dir}/out")
+  expect_status("${o}/report.json" ok)
+  expect_files("${o}" energy.csv AtoB_optimized.txt BtoA_optimized.txt overlay_BonA.obj
+               overlay_AonB.obj edges_AonB.ply edges_BonA.ply)
+  if(NOT CMAKE_VERSION VERSION_LESS 3.19)
+    json_get(status "${o}/report.json" optimization status)
+    json_get(steps "${o}/report.json" optimization steps)
+    if(NOT status STREQUAL "cancelled" OR steps LESS 1)
+      message(FATAL_ERROR "optimization: status ${status} after ${steps} steps")
+    endif()
+    file(STRINGS "${o}/energy.csv" rows)
+    list(LENGTH rows n)
+    math(EXPR expected_rows "${steps} + 2") # the header and row 0
+    if(NOT n EQUAL expected_rows)
+      message(FATAL_ERROR "energy.csv has ${n} lines for ${steps} steps")
+    endif()
+  endif()
+
 elseif(CASE STREQUAL "energy_flips")
   # until converged: the optimizer converges with the paper's connectivity, then goes on with
   # energy flips; the optimized images rebuild the final CIT with --energy-flips always
