@@ -1,16 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "test_utils.h"
-
-#include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
-#include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include "test_pairs.h"
 
 #include <algorithm>
 #include <random>
 #include <unordered_map>
 
 using namespace cit_test;
-typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
 
 namespace {
 
@@ -411,24 +406,17 @@ TEST_CASE("all repair stages keep both triangulations and the correspondence con
   long explored = 0, patterns = 0, relocated = 0, flip_compatible = 0;
   for(int genus = 0; genus < 2; ++genus)
     for(unsigned seed : {1u, 2u, 3u}) {
-      Mesh a, b;
-      auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-      auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-      CIT::Demo_pair_options o;
-      o.target_faces = 3000;
-      if(genus == 0)
-        CIT::make_demo_pair_genus0(a, b, a_img, b_img, o);
-      else
-        CIT::make_demo_pair_genus1(a, b, a_img, b_img, o);
+      Pair p;
+      make_generated_pair(p, 3000, genus);
       std::mt19937 gen(seed);
       std::uniform_real_distribution<double> u(0.01, 1);
-      for(auto v : vertices(a)) {
+      for(auto v : vertices(p.a)) {
         std::array<double, 3> w{{u(gen), u(gen), u(gen)}};
         const double s = w[0] + w[1] + w[2];
-        a_img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
+        p.a_img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
       }
-      Cit cit(a, b);
-      const CIT::Error_code ec = cit.initialize(a_img, b_img);
+      Cit cit(p.a, p.b);
+      const CIT::Error_code ec = cit.initialize(p.a_img, p.b_img);
       INFO("genus " << genus << " seed " << seed << ": " << cit.message());
       REQUIRE((ec == CIT::OK || ec == CIT::ERROR_INCOMPATIBLE_CONNECTIVITY ||
                ec == CIT::ERROR_SPLIT_FAILED || ec == CIT::ERROR_ORIENTATION_REVERSED));
@@ -436,7 +424,7 @@ TEST_CASE("all repair stages keep both triangulations and the correspondence con
       require_valid(cit.triangulation(1));
       REQUIRE(cit.core().maps_consistent());
       if(ec == CIT::OK)
-        REQUIRE(cit.is_valid(a_img, b_img));
+        REQUIRE(cit.is_valid(p.a_img, p.b_img));
       const auto& st = cit.statistics();
       explored += st.exploration_flips;
       patterns += st.merge_patterns[0] + st.merge_patterns[1] + st.merge_patterns[2] +
@@ -516,19 +504,11 @@ TEST_CASE("straight patch corners count as reflex in the merge patterns", "[comp
   for(int genus = 0; genus < 2; ++genus)
     for(double noise : {0.05, 0.1, 0.2})
       for(unsigned seed = 1; seed <= 6; ++seed) {
-        Mesh a, b;
-        auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-        auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-        CIT::Demo_pair_options o;
-        o.target_faces = 2000;
-        if(genus == 0)
-          CIT::make_demo_pair_genus0(a, b, a_img, b_img, o);
-        else
-          CIT::make_demo_pair_genus1(a, b, a_img, b_img, o);
+        Pair p;
+        make_generated_pair(p, 2000, genus);
         std::mt19937 gen(seed);
         std::uniform_real_distribution<double> shift(-noise, noise), coin(0, 1);
-        auto scramble = [&](const Mesh& m,
-                            Mesh::Property_map<Mesh::Vertex_index, Cit::Face_location>& img) {
+        auto scramble = [&](const Mesh& m, Mesh::Property_map<Mesh::Vertex_index, Loc>& img) {
           for(auto v : vertices(m)) {
             std::array<double, 3>& w = img[v].second;
             if(*std::max_element(w.begin(), w.end()) > 0.999)
@@ -545,19 +525,19 @@ TEST_CASE("straight patch corners count as reflex in the merge patterns", "[comp
               w[c] = moved[c] / sum;
           }
         };
-        scramble(a, a_img);
-        scramble(b, b_img);
+        scramble(p.a, p.a_img);
+        scramble(p.b, p.b_img);
         for(double tolerance : {0.0, CIT::Initialization_options().straight_angle_tolerance}) {
-          Cit cit(a, b);
+          Cit cit(p.a, p.b);
           CIT::Initialization_options io;
           io.straight_angle_tolerance = tolerance;
-          const CIT::Error_code ec = cit.initialize(a_img, b_img, io);
+          const CIT::Error_code ec = cit.initialize(p.a_img, p.b_img, io);
           INFO("genus " << genus << " noise " << noise << " seed " << seed << " tolerance "
                         << tolerance << ": " << cit.message());
           require_valid(cit.triangulation(0));
           require_valid(cit.triangulation(1));
           if(ec == CIT::OK)
-            REQUIRE(cit.is_valid(a_img, b_img));
+            REQUIRE(cit.is_valid(p.a_img, p.b_img));
           (tolerance == 0 ? built_reference : built_default) += ec == CIT::OK;
           (tolerance == 0 ? pattern1_reference : pattern1_default) +=
               cit.statistics().merge_patterns[0];

@@ -26,12 +26,15 @@ struct Pair
   }
 };
 
-/// fills `p` with a generated genus-1 pair of about `target_faces` faces per mesh and its exact
-/// vertex images (demo_pairs.h, default options otherwise)
-inline void make_generated_pair(Pair& p, std::size_t target_faces) {
+/// fills `p` with a generated pair of genus 1 (or 0) of about `target_faces` faces per mesh and
+/// its exact vertex images (demo_pairs.h, default options otherwise)
+inline void make_generated_pair(Pair& p, std::size_t target_faces, int genus = 1) {
   CIT::Demo_pair_options o;
   o.target_faces = target_faces;
-  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  if(genus == 0)
+    CIT::make_demo_pair_genus0(p.a, p.b, p.a_img, p.b_img, o);
+  else
+    CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
 }
 
 /// loads the shared vase pair and its images; false (with a warning) if the data set is absent

@@ -862,20 +862,17 @@ public:
     for(int k = 1; k < m; ++k)
       if(m_tri.target(spokes[k]) == u)
         return ERROR_INFEASIBLE_OPERATION; // would create a self-edge at u
-    {
-      // the lengths of u's new spokes (to b and a: those of the kept edges u-b and u-a)
-      auto spoke_length = [&](int k) {
-        if(k == 1)
-          return m_tri.length(m_tri.next(hp));
-        if(k == m - 1)
-          return m_tri.length(m_tri.next(m_tri.next(h)));
-        return (pos[k] - pos[0]).norm();
-      };
-      for(int k = 1; k + 1 < m; ++k)
-        if(!strict_triangle(spoke_length(k), spoke_length(k + 1),
-                            m_tri.length(m_tri.next(spokes[k]))))
-          return ERROR_INFEASIBLE_OPERATION;
-    }
+    // the lengths of u's spokes after the collapse, to x_1 .. x_m-1 (to b and a: those of the
+    // kept edges u-b and u-a), and the strict triangle inequality of the new faces
+    std::vector<double> spoke_length(m, 0.0);
+    for(int k = 2; k + 1 < m; ++k)
+      spoke_length[k] = (pos[k] - pos[0]).norm();
+    spoke_length[1] = m_tri.length(m_tri.next(hp));
+    spoke_length[m - 1] = m_tri.length(m_tri.next(m_tri.next(h)));
+    for(int k = 1; k + 1 < m; ++k)
+      if(!strict_triangle(spoke_length[k], spoke_length[k + 1],
+                          m_tri.length(m_tri.next(spokes[k]))))
+        return ERROR_INFEASIBLE_OPERATION;
     if(check_only)
       return OK;
 
@@ -907,7 +904,7 @@ public:
     m_tri.signpost[g2 ^ 1] = phi_ub;
     m_tri.signpost[g2] = phi_bu;
     for(int k = 2; k + 1 < m; ++k)
-      m_tri.edge_length[spokes[k] >> 1] = (pos[k] - pos[0]).norm();
+      m_tri.edge_length[spokes[k] >> 1] = spoke_length[k];
     m_tri.delete_face(f1);
     m_tri.delete_face(f2);
     m_tri.delete_edge(h >> 1);
@@ -978,14 +975,17 @@ public:
         return fail(ERROR_INFEASIBLE_OPERATION);
     if(!left_turn(Vec2(0, 0), pos.front(), p) || !left_turn(Vec2(0, 0), p, pos.back()))
       return fail(ERROR_INFEASIBLE_OPERATION);
-    // the faces of the lengths to be stored: the fan's around the new vertex, and the two new
-    // faces at v
+    // the lengths of the new vertex's edges (to the fan's vertices, and to v), and the strict
+    // triangle inequality of its faces: the fan's and the two new ones at v
+    std::vector<double> to_new(fan.size());
+    for(std::size_t k = 0; k < fan.size(); ++k)
+      to_new[k] = (pos[k] - p).norm();
+    const double v_to_new = p.norm();
     for(std::size_t k = 0; k + 1 < fan.size(); ++k)
-      if(!strict_triangle((pos[k] - p).norm(), (pos[k + 1] - p).norm(),
-                          m_tri.length(m_tri.next(fan[k]))))
+      if(!strict_triangle(to_new[k], to_new[k + 1], m_tri.length(m_tri.next(fan[k]))))
         return fail(ERROR_INFEASIBLE_OPERATION);
-    if(!strict_triangle(p.norm(), m_tri.length(hA), (pos.front() - p).norm()) ||
-       !strict_triangle(p.norm(), m_tri.length(hB), (pos.back() - p).norm()))
+    if(!strict_triangle(v_to_new, m_tri.length(hA), to_new.front()) ||
+       !strict_triangle(v_to_new, m_tri.length(hB), to_new.back()))
       return fail(ERROR_INFEASIBLE_OPERATION);
 
     const int K = int(fan.size()) - 1; // fan faces 0 .. K-1
@@ -1021,11 +1021,11 @@ public:
     m_tri.vertex_halfedge[n] = pn;
     m_tri.vertex_angle_sum[n] = two_pi;
     // lengths from the fan layout
-    m_tri.edge_length[E1] = p.norm();
-    m_tri.edge_length[E2] = (pos.front() - p).norm();
-    m_tri.edge_length[E3] = (pos.back() - p).norm();
+    m_tri.edge_length[E1] = v_to_new;
+    m_tri.edge_length[E2] = to_new.front();
+    m_tri.edge_length[E3] = to_new.back();
     for(int i = 1; i < K; ++i)
-      m_tri.edge_length[fan[i] >> 1] = (pos[i] - p).norm();
+      m_tri.edge_length[fan[i] >> 1] = to_new[i];
     // signposts: v -> n from hA, then n is resolved by tracing from v
     m_tri.update_signpost_from_cw(pv);
     resolve_vertex(n, nullptr, v);
@@ -1078,15 +1078,19 @@ public:
     }
     if(!found)
       return ERROR_INFEASIBLE_OPERATION;
+    // the spokes' lengths after the move, and the strict triangle inequality of the star
+    std::vector<double> spoke_length(m);
+    for(int k = 0; k < m; ++k)
+      spoke_length[k] = (pos[k] - r).norm();
     for(int k = 0; k < m; ++k)
       if(!left_turn(r, pos[k], pos[(k + 1) % m]) ||
-         !strict_triangle((pos[k] - r).norm(), (pos[(k + 1) % m] - r).norm(),
+         !strict_triangle(spoke_length[k], spoke_length[(k + 1) % m],
                           m_tri.length(m_tri.next(spokes[k]))))
         return ERROR_INFEASIBLE_OPERATION;
     if(check_only)
       return OK;
     for(int k = 0; k < m; ++k)
-      m_tri.edge_length[spokes[k] >> 1] = (pos[k] - r).norm();
+      m_tri.edge_length[spokes[k] >> 1] = spoke_length[k];
     resolve_vertex(v, nullptr);
     return OK;
   }
