@@ -18,3 +18,8 @@ add_executable(bench_optimize bench_optimize.cpp)
 target_link_libraries(bench_optimize PRIVATE CGAL::Compatible_intrinsic_triangulations
                                              cit_project_flags)
 target_compile_definitions(bench_optimize PRIVATE CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}")
+
+add_executable(bench_landmark_maps bench_landmark_maps.cpp)
+target_link_libraries(bench_landmark_maps PRIVATE CGAL::Compatible_intrinsic_triangulations
+                                                  cit_project_flags)
+target_compile_definitions(bench_landmark_maps PRIVATE CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}")

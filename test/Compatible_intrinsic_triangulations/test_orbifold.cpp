@@ -251,7 +251,7 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
       }
       for(int s = 0; s < 2; ++s) {
         std::vector<std::pair<int, std::array<double, 3>>> img;
-        O::map_vertices(emb[s], emb[1 - s], img);
+        O::map_vertices(emb[s], emb[1 - s], {}, img);
         // faces of small relative area around each vertex of the source
         const double small = 1e-8;
         const double mean = [&] {
@@ -307,4 +307,256 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
     CHECK(cit.is_valid(ab, ba, &std::cerr));
     CHECK(lr.cone_retries == 0); // the preferred cones of the first pair work for all three
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Lowering the distortion of the orbifold embeddings (internal/seamless_distortion.h)
+
+TEST_CASE("symmetric Dirichlet density: value, gradient and Hessian", "[orbifold][distortion]") {
+  namespace O = CIT::internal::Orbifold;
+  double f = 0;
+  // the identity and any rotation: the minimum 4 with a zero gradient
+  for(double angle : {0., 0.7, 2.5}) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    REQUIRE(O::symmetric_dirichlet_density({{c, -s, s, c}}, f, &g, nullptr));
+    CHECK(f == Approx(4.));
+    CHECK(g.norm() == Approx(0.).margin(1e-12));
+  }
+  // flipped and collapsed Jacobians are refused
+  CHECK(!O::symmetric_dirichlet_density({{1, 0, 0, -1}}, f, nullptr, nullptr));
+  CHECK(!O::symmetric_dirichlet_density({{1, 2, 2, 4}}, f, nullptr, nullptr));
+  // finite differences, at Jacobians where the Hessian is positive definite (then the projection
+  // leaves it unchanged) and elsewhere (then the projection is positive semi-definite)
+  const std::array<double, 4> points[] = {
+      {{1.1, 0.05, -0.02, 0.95}}, {{0.8, 0.1, 0.0, 1.3}}, {{3.0, 2.5, 0.1, 0.2}}};
+  for(const auto& j : points) {
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+    REQUIRE(O::symmetric_dirichlet_density(j, f, &g, &H));
+    const double h = 1e-6;
+    Eigen::Matrix4d H_fd;
+    for(int i = 0; i < 4; ++i) {
+      std::array<double, 4> jp = j, jm = j;
+      jp[std::size_t(i)] += h;
+      jm[std::size_t(i)] -= h;
+      double fp = 0, fm = 0;
+      Eigen::Vector4d gp = Eigen::Vector4d::Zero(), gm = Eigen::Vector4d::Zero();
+      REQUIRE(O::symmetric_dirichlet_density(jp, fp, &gp, nullptr));
+      REQUIRE(O::symmetric_dirichlet_density(jm, fm, &gm, nullptr));
+      CHECK((fp - fm) / (2 * h) == Approx(g[i]).epsilon(1e-6).margin(1e-7));
+      H_fd.col(i) = (gp - gm) / (2 * h);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> exact(0.5 * (H_fd + H_fd.transpose()));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> projected(H);
+    CHECK(projected.eigenvalues().minCoeff() >= -1e-9);
+    if(exact.eigenvalues().minCoeff() > 1e-6) {
+      INFO("J = " << j[0] << " " << j[1] << " " << j[2] << " " << j[3]);
+      CHECK((H - H_fd).norm() <= 1e-5 * H.norm());
+    }
+  }
+}
+
+namespace {
+
+// A planar n x n grid of unit squares as a seamless mesh: boundary vertices are constants, the
+// interior ones variables (numbered from `first`), started displaced by `shear` (a valid,
+// distorted layout).
+void make_grid(int n,
+               int first,
+               double shear,
+               CIT::internal::Orbifold::Seamless_mesh& m,
+               std::vector<double>& start,
+               std::vector<int>& variable_of) {
+  namespace O = CIT::internal::Orbifold;
+  auto index = [n](int i, int j) { return j * (n + 1) + i; };
+  variable_of.assign(std::size_t((n + 1) * (n + 1)), -1);
+  int count = 0;
+  for(int j = 1; j < n; ++j)
+    for(int i = 1; i < n; ++i)
+      variable_of[std::size_t(index(i, j))] = first + count++;
+  start.assign(2 * std::size_t(count), 0.);
+  auto position = [&](int i, int j) {
+    const bool inside = i > 0 && j > 0 && i < n && j < n;
+    const double x = i, y = j;
+    // inside: a smooth shear that keeps the layout valid
+    return std::array<double, 2>{
+        {x + (inside ? shear * std::sin(3.14159 * y / n) * std::sin(3.14159 * x / n) : 0.), y}};
+  };
+  for(int j = 1; j < n; ++j)
+    for(int i = 1; i < n; ++i) {
+      const int v = variable_of[std::size_t(index(i, j))] - first;
+      const auto p = position(i, j);
+      start[2 * std::size_t(v)] = p[0];
+      start[2 * std::size_t(v) + 1] = p[1];
+    }
+  m.corners.clear();
+  m.inverse_reference.clear();
+  m.weight.clear();
+  auto corner = [&](int i, int j) {
+    O::Seam_corner c;
+    c.variable = variable_of[std::size_t(index(i, j))];
+    if(c.variable < 0) {
+      c.motion.tx = i;
+      c.motion.ty = j;
+    }
+    return c;
+  };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      // two triangles per square, reference: the undistorted grid (legs 1, 1)
+      m.corners.push_back({{corner(i, j), corner(i + 1, j), corner(i + 1, j + 1)}});
+      m.inverse_reference.push_back({{1, -1, 0, 1}}); // inverse of [[1, 1], [0, 1]]
+      m.corners.push_back({{corner(i, j), corner(i + 1, j + 1), corner(i, j + 1)}});
+      m.inverse_reference.push_back({{1, 0, -1, 1}}); // inverse of [[1, 0], [1, 1]]
+    }
+  m.weight.assign(m.corners.size(), 1. / double(m.corners.size()));
+  m.length_scale = n;
+}
+
+} // namespace
+
+TEST_CASE("seamless distortion minimizer: no flips, lower energy, exact links",
+          "[orbifold][distortion]") {
+  namespace O = CIT::internal::Orbifold;
+  O::Seamless_mesh m[2];
+  std::vector<double> start[2];
+  std::vector<int> variable_of[2];
+  const int n = 8;
+  make_grid(n, 0, 0.9, m[0], start[0], variable_of[0]);
+  const int count = int(start[0].size() / 2);
+  make_grid(n, count, -0.7, m[1], start[1], variable_of[1]);
+  Eigen::VectorXd x(2 * 2 * count);
+  for(int k = 0; k < 2 * count; ++k) {
+    x[k] = start[0][std::size_t(k)];
+    x[2 * count + k] = start[1][std::size_t(k)];
+  }
+  // one link: grid 1's vertex (5, 4) onto grid 0's vertex (3, 3)
+  O::Landmark_link link;
+  link.a = variable_of[0][std::size_t(3 * (n + 1) + 3)];
+  link.b = variable_of[1][std::size_t(4 * (n + 1) + 5)];
+  link.length_scale = n;
+  O::Seamless_distortion_minimizer minimizer({&m[0], &m[1]}, {link}, std::size_t(2 * count));
+  const double e0 = minimizer.mesh_energy(0, x), e1 = minimizer.mesh_energy(1, x);
+  REQUIRE(std::isfinite(e0));
+  REQUIRE(std::isfinite(e1));
+  CHECK(e0 > 4 + 1e-3);
+  const O::Distortion_report report = minimizer.minimize(x, O::Distortion_options());
+  REQUIRE(report.ok);
+  CHECK(report.initial_energy == Approx(e0 + e1));
+  CHECK(report.links_snapped == 1);
+  CHECK(minimizer.link_residual(link, x) == 0.);
+  CHECK(report.penalty_stages >= 1);
+  // every triangle positively oriented, the energies finite and at least 4
+  for(int k = 0; k < 2; ++k) {
+    CHECK(report.mesh_energy[std::size_t(k)] >= 4.);
+    CHECK(std::isfinite(report.mesh_energy[std::size_t(k)]));
+  }
+  // grid 0 alone would go back to the undistorted grid (energy 4); with the link its energy
+  // stays above, but the sum is below the start
+  CHECK(report.energy < e0 + e1);
+  // without links: both grids relax to the reference (energy 4 each)
+  Eigen::VectorXd y(2 * count);
+  for(int k = 0; k < 2 * count; ++k)
+    y[k] = start[0][std::size_t(k)];
+  O::Seamless_distortion_minimizer alone({&m[0]}, {}, std::size_t(count));
+  const O::Distortion_report r0 = alone.minimize(y, O::Distortion_options());
+  REQUIRE(r0.ok);
+  CHECK(r0.energy == Approx(4.).epsilon(1e-6));
+  CHECK(r0.links_snapped == 0);
+}
+
+TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
+          "[orbifold][distortion][shrec]") {
+  Shrec a, b;
+  if(!load_shrec(384, a) || !load_shrec(381, b))
+    return;
+  CIT::Orbifold_initialization_options o;
+  Image_map ab = a.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  Image_map ba = b.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  const CIT::Orbifold_initialization_result tutte =
+      CIT::compute_orbifold_initial_images(a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o);
+  REQUIRE(tutte.ok);
+  CHECK(tutte.distortion_iterations == 0);
+  CHECK(tutte.embedding_energy == tutte.tutte_energy);
+  o.minimize_distortion = true;
+  o.cones = tutte.cones;
+  const CIT::Orbifold_initialization_result r =
+      CIT::compute_orbifold_initial_images(a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o);
+  INFO(r.message);
+  REQUIRE(r.ok);
+  REQUIRE(r.message.empty());
+  std::cout << "distortion 384-381: Tutte " << r.tutte_energy[0] << "/" << r.tutte_energy[1]
+            << " -> " << r.embedding_energy[0] << "/" << r.embedding_energy[1] << " in "
+            << r.distortion_iterations << " iterations, min area ratio " << r.min_area_ratio[0]
+            << "/" << r.min_area_ratio[1] << ", matched " << r.matched_landmarks << ", "
+            << r.seconds << " s\n";
+  // bijective embeddings: nothing flipped or collapsed, lower energies
+  for(int s = 0; s < 2; ++s) {
+    CHECK(r.flipped_triangles[std::size_t(s)] == 0);
+    CHECK(r.collapsed_triangles[std::size_t(s)] == 0);
+    CHECK(r.min_area_ratio[std::size_t(s)] > 0);
+    CHECK(r.embedding_energy[std::size_t(s)] >= 4.);
+    CHECK(r.embedding_energy[std::size_t(s)] < r.tutte_energy[std::size_t(s)]);
+    CHECK(r.unlocated_points[std::size_t(s)] == 0);
+  }
+  CHECK(r.tutte_energy == tutte.tutte_energy);
+  // every landmark maps exactly onto its partner, vertex to vertex, both ways
+  CHECK(r.matched_landmarks == a.landmarks.size());
+  CHECK(r.landmark_error_max <= 1e-9);
+  for(std::size_t i = 0; i < a.landmarks.size(); ++i)
+    for(int s = 0; s < 2; ++s) {
+      const Mesh& src = s == 0 ? a.mesh : b.mesh;
+      const Mesh& dst = s == 0 ? b.mesh : a.mesh;
+      const Image_map& img = s == 0 ? ab : ba;
+      const std::size_t from = (s == 0 ? a : b).landmarks[i], to = (s == 0 ? b : a).landmarks[i];
+      const Face_location& l = img[Mesh::Vertex_index(Mesh::size_type(from))];
+      const auto h = halfedge(l.first, dst);
+      const Mesh::Vertex_index corners[3] = {source(h, dst), target(h, dst),
+                                             target(next(h, dst), dst)};
+      bool exact = false;
+      for(int k = 0; k < 3; ++k)
+        exact = exact || (std::size_t(corners[k]) == to && l.second[std::size_t(k)] == 1.);
+      INFO("landmark " << i << " of " << (s == 0 ? "A" : "B"));
+      CHECK(exact);
+      (void)src;
+    }
+  check_images(a.mesh, b.mesh, ab);
+  check_images(b.mesh, a.mesh, ba);
+  // the two directions are one bijection: every vertex of A lies in the image (on A) of the face
+  // of B it maps into. That image is the face's corners' images joined through the orbifold,
+  // which the straight chords between the corner images only approximate where the map is
+  // strongly distorted, so the test is that the vertex is at most twice the longest chord plus
+  // its own longest edge away from the nearest corner image (a vertex located in the wrong copy
+  // of the other embedding would be a part of the model away)
+  auto point_of = [](const Mesh& m, const Face_location& l) {
+    const auto h = halfedge(l.first, m);
+    const K::Point_3 p[3] = {m.point(source(h, m)), m.point(target(h, m)),
+                             m.point(target(next(h, m), m))};
+    return K::Point_3(l.second[0] * p[0].x() + l.second[1] * p[1].x() + l.second[2] * p[2].x(),
+                      l.second[0] * p[0].y() + l.second[1] * p[1].y() + l.second[2] * p[2].y(),
+                      l.second[0] * p[0].z() + l.second[1] * p[1].z() + l.second[2] * p[2].z());
+  };
+  std::size_t outside = 0;
+  for(auto v : vertices(a.mesh)) {
+    const Face_location& l = ab[v];
+    const auto h = halfedge(l.first, b.mesh);
+    const Mesh::Vertex_index corners[3] = {source(h, b.mesh), target(h, b.mesh),
+                                           target(next(h, b.mesh), b.mesh)};
+    K::Point_3 q[3];
+    for(int k = 0; k < 3; ++k)
+      q[k] = point_of(a.mesh, ba[corners[k]]);
+    double nearest = std::numeric_limits<double>::infinity(), longest = 0;
+    for(int k = 0; k < 3; ++k) {
+      nearest = (std::min)(nearest, std::sqrt(CGAL::squared_distance(q[k], a.mesh.point(v))));
+      longest = (std::max)(longest, std::sqrt(CGAL::squared_distance(q[k], q[(k + 1) % 3])));
+    }
+    double own = 0;
+    for(auto hv : halfedges_around_target(halfedge(v, a.mesh), a.mesh))
+      own = (std::max)(own, std::sqrt(CGAL::squared_distance(a.mesh.point(source(hv, a.mesh)),
+                                                             a.mesh.point(v))));
+    if(nearest > 2 * longest + own)
+      ++outside;
+  }
+  CHECK(outside == 0);
 }

@@ -4,6 +4,8 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_ORBIFOLD_INITIALIZATION_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_ORBIFOLD_INITIALIZATION_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/seamless_distortion.h>
+
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Eigen_sparse_matrix.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -82,6 +84,20 @@ struct Orbifold_initialization_options
   /// is enlarged in the other, the map between them can get too uneven for the CIT construction;
   /// fewer updates can then give a map from which it succeeds (SHREC 381 and 385).
   std::vector<double> fallback_reweighting_target_area_ratios = {0.};
+  /// start from the orbifold Tutte embeddings and lower their distortion: the symmetric
+  /// Dirichlet energy of both embeddings is minimized by Newton steps that never flip or
+  /// collapse a triangle, with the seams exact (the embeddings stay seamless and bijective), and,
+  /// with `match_landmarks`, every non-cone landmark pair is pulled onto one point of the
+  /// orbifold. Off (the default): the orbifold Tutte embeddings (with conductivity updates) are
+  /// the result. The maps this gives are far less distorted (see the user manual), but the CIT
+  /// construction does not yet succeed from most of them, hence opt-in for now.
+  bool minimize_distortion = false;
+  /// with `minimize_distortion`: make every landmark map exactly onto its partner (not only the
+  /// cones), so that all landmarks become vertex-to-vertex images (anchors of the CIT)
+  bool match_landmarks = true;
+  /// largest number of Newton iterations of the distortion minimization before the landmarks
+  /// are pulled together (each penalty stage then has at most a fifth of it)
+  std::size_t max_distortion_iterations = 300;
 };
 
 /// \ingroup PkgCITRef
@@ -105,7 +121,8 @@ struct Orbifold_initialization_result
   bool ok = false;
   /// the outcome
   Orbifold_initialization_status status = ORBIFOLD_OK;
-  /// empty on success, else what went wrong
+  /// what went wrong on failure; on success empty, or why the distortion was not lowered (with
+  /// `Orbifold_initialization_options::minimize_distortion`: the Tutte images are then kept)
   std::string message;
   /// the orbifold type used
   CGAL::Surface_mesh_parameterization::Orbifold_type orbifold_type =
@@ -142,6 +159,17 @@ struct Orbifold_initialization_result
   double landmark_error_mean = 0;
   /// see `landmark_error_mean`
   double landmark_error_max = 0;
+  /// symmetric Dirichlet energy (area-weighted mean, at least 4) of the orbifold Tutte
+  /// embeddings of A and B, each scaled to the area of the surface; infinite when an embedding
+  /// has a collapsed triangle
+  std::array<double, 2> tutte_energy = {{0, 0}};
+  /// the same energy of the embeddings the images come from (equal to `tutte_energy` without
+  /// `Orbifold_initialization_options::minimize_distortion`)
+  std::array<double, 2> embedding_energy = {{0, 0}};
+  /// Newton iterations of the distortion minimization (0 without it)
+  std::size_t distortion_iterations = 0;
+  /// landmarks (cones included) whose images are exactly their partners, in both directions
+  std::size_t matched_landmarks = 0;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
 
@@ -296,40 +324,6 @@ shortest_path(const Smesh& sm, int s, int t, const std::vector<char>& blocked) {
   return path;
 }
 
-// A rigid motion p -> M p + t of the plane, M = [c -s; s c].
-struct Motion
-{
-  double c = 1, s = 0, tx = 0, ty = 0;
-  std::array<double, 2> apply(double x, double y) const {
-    return {{c * x - s * y + tx, s * x + c * y + ty}};
-  }
-  std::array<double, 2> inverse(double x, double y) const {
-    const double u = x - tx, v = y - ty;
-    return {{c * u + s * v, -s * u + c * v}};
-  }
-  Motion compose(const Motion& h) const { // this o h
-    Motion r;
-    r.c = c * h.c - s * h.s;
-    r.s = s * h.c + c * h.s;
-    const auto t = apply(h.tx, h.ty);
-    r.tx = t[0];
-    r.ty = t[1];
-    return r;
-  }
-  bool same(const Motion& o) const {
-    return std::abs(c - o.c) < 1e-9 && std::abs(s - o.s) < 1e-9 && std::abs(tx - o.tx) < 1e-9 &&
-           std::abs(ty - o.ty) < 1e-9;
-  }
-  static Motion rotation_about(double x, double y, double angle) {
-    Motion m;
-    m.c = std::cos(angle);
-    m.s = std::sin(angle);
-    m.tx = x - (m.c * x - m.s * y);
-    m.ty = y - (m.s * x + m.c * y);
-    return m;
-  }
-};
-
 // The orbifold Tutte embedding of one mesh: corner uvs per face, the tiles of the orbifold
 // tiling around the base disk, and a grid over the base disk for point location.
 struct Embedding
@@ -340,6 +334,12 @@ struct Embedding
   std::vector<char> usable;                             // positive, non-collapsed
   std::vector<int> cones;                               // mesh vertices of the cones
   std::vector<Motion> tiles;                            // identity first
+  // the cut: per face corner (aligned with the mesh's corners) its seam-mesh vertex (copy), per
+  // copy its uv and mesh vertex, and the cut paths between consecutive cones (mesh vertices)
+  std::vector<std::array<int, 3>> corner_copy;
+  std::vector<std::array<double, 2>> copy_uv;
+  std::vector<int> copy_vertex;
+  std::vector<std::vector<int>> paths;
   std::size_t flipped = 0, collapsed = 0;
   std::size_t collapsed_before_reweighting = 0, reweighting_iterations = 0;
   double min_area_ratio = 0;
@@ -535,12 +535,15 @@ public:
 
 // Cut paths from each cone to the next (seam order), each avoiding the earlier paths and the
 // other cones, as mesh edges (vertex pairs). Returns an empty string or an error message.
-inline std::string
-cut_paths(const Smesh& sm, const std::vector<int>& cones, std::vector<std::pair<int, int>>& seam) {
+inline std::string cut_paths(const Smesh& sm,
+                             const std::vector<int>& cones,
+                             std::vector<std::pair<int, int>>& seam,
+                             std::vector<std::vector<int>>& paths) {
   std::vector<char> blocked(num_vertices(sm), 0);
   for(int c : cones)
     blocked[std::size_t(c)] = 1;
   seam.clear();
+  paths.clear();
   for(std::size_t i = 0; i + 1 < cones.size(); ++i) {
     const std::vector<int> path = shortest_path(sm, cones[i], cones[i + 1], blocked);
     if(path.empty())
@@ -550,6 +553,7 @@ cut_paths(const Smesh& sm, const std::vector<int>& cones, std::vector<std::pair<
       seam.emplace_back(path[k], path[k + 1]);
       blocked[std::size_t(path[k])] = 1;
     }
+    paths.push_back(path);
   }
   return std::string();
 }
@@ -727,7 +731,7 @@ inline std::string embed(const Plain_mesh& m,
   e.cones = cones;
   std::vector<std::pair<int, int>> seam;
   {
-    const std::string error = cut_paths(sm, cones, seam);
+    const std::string error = cut_paths(sm, cones, seam, e.paths);
     if(!error.empty()) {
       status = ORBIFOLD_NO_SEAM;
       return error;
@@ -857,17 +861,227 @@ inline std::string embed(const Plain_mesh& m,
     return "the embedding folds: " + std::to_string(e.flipped) + " flipped triangles (at most " +
            std::to_string(options.max_flipped_triangles) + " accepted)";
   }
+  // the cut, for the distortion minimization: copies of the corners
+  e.copy_uv.assign(indices.size(), {{0, 0}});
+  e.copy_vertex.assign(indices.size(), -1);
+  for(const auto& vi : indices) {
+    const P2& p = uv_store.at(vi.first);
+    e.copy_uv[std::size_t(vi.second)] = {{p.x(), p.y()}};
+    e.copy_vertex[std::size_t(vi.second)] = mesh_vertex(vi.first);
+  }
+  e.corner_copy.assign(m.corners.size(), {{-1, -1, -1}});
+  for(std::size_t f = 0; f < m.corners.size(); ++f) {
+    const halfedge_descriptor h0 = halfedge(Sf(static_cast<Smesh::size_type>(f)), mesh);
+    const halfedge_descriptor hs[3] = {prev(h0, mesh), h0, next(h0, mesh)};
+    for(int j = 0; j < 3; ++j) {
+      const vertex_descriptor vd = target(hs[j], mesh);
+      for(int k = 0; k < 3; ++k)
+        if(m.corners[f][std::size_t(k)] == mesh_vertex(vd))
+          e.corner_copy[f][std::size_t(k)] = indices.at(vd);
+    }
+  }
   build_tiles(readout, e);
   e.build_grid();
   status = ORBIFOLD_OK;
   return std::string();
 }
 
+// The variables and corners of the distortion minimization of embedding `e` of `m`: one variable
+// per vertex that is not a cone, numbered from `first` (`variable_of`, -1 for cones), started at
+// the uv of its copy (`start`, indexed by variable - first). The two sides of each cut path are
+// related by one motion, from the copies left of the path (walked from cone to cone) to those on
+// its right: it is fitted to the embedding, with its angle rounded to a multiple of pi/6 (every
+// rotation of a Euclidean orbifold is one). A corner at a right copy is that motion of the
+// vertex's variable; a cone corner is a constant. The reference triangles are the faces scaled
+// so that the surface has the embedding's area. Returns an empty string or what went wrong.
+inline std::string make_seamless_mesh(const Plain_mesh& m,
+                                      const Embedding& e,
+                                      int first,
+                                      Seamless_mesh& out,
+                                      std::vector<int>& variable_of,
+                                      std::vector<std::array<double, 2>>& start) {
+  const std::size_t nv = num_vertices(m.sm), nf = m.corners.size();
+  if(e.corner_copy.size() != nf)
+    return "the embedding has no cut";
+  std::vector<char> is_cone(nv, 0);
+  for(int c : e.cones)
+    is_cone[std::size_t(c)] = 1;
+  variable_of.assign(nv, -1);
+  int count = 0;
+  for(std::size_t v = 0; v < nv; ++v)
+    if(!is_cone[v])
+      variable_of[v] = first + count++;
+  // seam motions: copy -> index of its path's motion, for right copies
+  std::vector<int> right_of(e.copy_uv.size(), -1);
+  std::vector<Motion> motions;
+  double domain_area = 0;
+  for(double a : e.area)
+    domain_area += std::abs(a);
+  const double L = std::sqrt(domain_area);
+  auto corner_index = [&](std::size_t f, int v) {
+    for(int k = 0; k < 3; ++k)
+      if(m.corners[f][std::size_t(k)] == v)
+        return k;
+    return 0;
+  };
+  for(const std::vector<int>& path : e.paths) {
+    std::vector<std::pair<std::array<double, 2>, std::array<double, 2>>> pairs;
+    std::vector<int> rights;
+    for(std::size_t k = 0; k < path.size(); ++k) {
+      const int u = path[k];
+      const bool forward = k + 1 < path.size();
+      const int w0 = forward ? u : path[k - 1], w1 = forward ? path[k + 1] : u;
+      const auto hb = CGAL::halfedge(Sv(w0), Sv(w1), m.sm);
+      if(!hb.second)
+        return "a cut path is not made of mesh edges";
+      const std::size_t fl = std::size_t(face(hb.first, m.sm)),
+                        fr = std::size_t(face(opposite(hb.first, m.sm), m.sm));
+      const int left = e.corner_copy[fl][std::size_t(corner_index(fl, u))];
+      const int right = e.corner_copy[fr][std::size_t(corner_index(fr, u))];
+      pairs.emplace_back(e.copy_uv[std::size_t(left)], e.copy_uv[std::size_t(right)]);
+      if(k > 0 && k + 1 < path.size()) {
+        if(left == right)
+          return "an inner vertex of a cut path has a single copy";
+        rights.push_back(right);
+      }
+    }
+    // Procrustes fit q = R p + t, the angle rounded
+    double pc[2] = {0, 0}, qc[2] = {0, 0};
+    for(const auto& pq : pairs)
+      for(int i = 0; i < 2; ++i) {
+        pc[i] += pq.first[std::size_t(i)] / double(pairs.size());
+        qc[i] += pq.second[std::size_t(i)] / double(pairs.size());
+      }
+    double dot = 0, cross = 0;
+    for(const auto& pq : pairs) {
+      const double px = pq.first[0] - pc[0], py = pq.first[1] - pc[1];
+      const double qx = pq.second[0] - qc[0], qy = pq.second[1] - qc[1];
+      dot += px * qx + py * qy;
+      cross += px * qy - py * qx;
+    }
+    const double step = CGAL_PI / 6;
+    const long turns = std::lround(std::atan2(cross, dot) / step);
+    Motion g;
+    switch(((turns % 12) + 12) % 12) { // exact values where they exist
+    case 0:
+      g.c = 1, g.s = 0;
+      break;
+    case 3:
+      g.c = 0, g.s = 1;
+      break;
+    case 6:
+      g.c = -1, g.s = 0;
+      break;
+    case 9:
+      g.c = 0, g.s = -1;
+      break;
+    default:
+      g.c = std::cos(double(turns) * step), g.s = std::sin(double(turns) * step);
+    }
+    g.tx = qc[0] - (g.c * pc[0] - g.s * pc[1]);
+    g.ty = qc[1] - (g.s * pc[0] + g.c * pc[1]);
+    for(const auto& pq : pairs) {
+      const auto q = g.apply(pq.first[0], pq.first[1]);
+      if(std::hypot(q[0] - pq.second[0], q[1] - pq.second[1]) > 1e-6 * L)
+        return "the two sides of a cut path are not related by a rotation";
+    }
+    for(int r : rights)
+      right_of[std::size_t(r)] = int(motions.size());
+    motions.push_back(g);
+  }
+  // corners, starts
+  start.assign(std::size_t(count), {{0, 0}});
+  out.corners.assign(nf, {});
+  for(std::size_t f = 0; f < nf; ++f)
+    for(int k = 0; k < 3; ++k) {
+      const int v = m.corners[f][std::size_t(k)], copy = e.corner_copy[f][std::size_t(k)];
+      Seam_corner& c = out.corners[f][std::size_t(k)];
+      if(copy < 0)
+        return "a face corner has no copy";
+      if(is_cone[std::size_t(v)]) {
+        c.variable = -1;
+        c.motion.tx = e.copy_uv[std::size_t(copy)][0];
+        c.motion.ty = e.copy_uv[std::size_t(copy)][1];
+        continue;
+      }
+      c.variable = variable_of[std::size_t(v)];
+      if(right_of[std::size_t(copy)] >= 0)
+        c.motion = motions[std::size_t(right_of[std::size_t(copy)])];
+      else
+        start[std::size_t(c.variable - first)] = e.copy_uv[std::size_t(copy)];
+    }
+  // reference triangles
+  const std::vector<double> share = relative_face_areas(m);
+  double surface_area = 0;
+  for(std::size_t f = 0; f < nf; ++f) {
+    const auto& c = m.corners[f];
+    surface_area += std::sqrt(
+        CGAL::squared_area(m.sm.point(Sv(c[0])), m.sm.point(Sv(c[1])), m.sm.point(Sv(c[2]))));
+  }
+  const double scale = std::sqrt(domain_area / surface_area);
+  out.inverse_reference.assign(nf, {});
+  out.weight = share;
+  out.length_scale = L;
+  for(std::size_t f = 0; f < nf; ++f) {
+    const auto& c = m.corners[f];
+    const P3 &p0 = m.sm.point(Sv(c[0])), &p1 = m.sm.point(Sv(c[1])), &p2 = m.sm.point(Sv(c[2]));
+    const EK::Vector_3 e1 = (p1 - p0) * scale, e2 = (p2 - p0) * scale;
+    const double l1 = std::sqrt(e1.squared_length());
+    const double along = (e1 * e2) / l1;
+    const double height = std::sqrt(CGAL::cross_product(e1, e2).squared_length()) / l1;
+    if(!(l1 > 0) || !(height > 0) || !std::isfinite(along))
+      return "face " + std::to_string(f) + " is degenerate";
+    // inverse of [[l1, along], [0, height]]
+    out.inverse_reference[f] = {{1 / l1, -along / (l1 * height), 0, 1 / height}};
+  }
+  return std::string();
+}
+
+// Writes the corner uvs of the variables `x` into `e` (areas, usable, flipped and collapsed
+// faces, smallest area ratio, point-location grid); the tiles are unchanged (the cones are).
+inline void apply_variables(const Seamless_mesh& sm,
+                            const Eigen::VectorXd& x,
+                            const Orbifold_initialization_options& options,
+                            Embedding& e) {
+  const std::size_t nf = sm.corners.size();
+  double total_area = 0;
+  for(std::size_t f = 0; f < nf; ++f) {
+    for(int k = 0; k < 3; ++k) {
+      const Seam_corner& c = sm.corners[f][std::size_t(k)];
+      e.uv[f][std::size_t(k)] = c.variable < 0
+                                    ? std::array<double, 2>{{c.motion.tx, c.motion.ty}}
+                                    : c.motion.apply(x[2 * c.variable], x[2 * c.variable + 1]);
+    }
+    const auto& t = e.uv[f];
+    const CGAL::Orientation o =
+        CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
+    const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
+                            (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
+    e.area[f] = o == CGAL::COLLINEAR ? 0. : (o == CGAL::POSITIVE ? std::abs(a) : -std::abs(a));
+    total_area += std::abs(e.area[f]);
+  }
+  const double mean_area = total_area / double(nf);
+  e.flipped = e.collapsed = 0;
+  e.min_area_ratio = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < nf; ++f) {
+    const double ratio = std::abs(e.area[f]) / mean_area;
+    e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
+    if(ratio < options.collapsed_relative_area)
+      ++e.collapsed;
+    else if(e.area[f] < 0)
+      ++e.flipped;
+    e.usable[f] = e.area[f] > 0;
+  }
+  e.build_grid();
+}
+
 // Locates every vertex of `from` in the tiling of `to`: face index of `to` and weights. Cone
-// vertices are mapped exactly onto their partner cones. Returns the number of points located at
+// vertices, and the vertices of `exact` (pairs of a vertex of `from` and one of `to`: the matched
+// landmarks), are mapped exactly onto their partners. Returns the number of points located at
 // the nearest triangle only.
 inline std::size_t map_vertices(const Embedding& from,
                                 const Embedding& to,
+                                const std::vector<std::pair<int, int>>& exact,
                                 std::vector<std::pair<int, std::array<double, 3>>>& images) {
   const std::size_t nv = num_vertices(from.mesh->sm);
   images.assign(nv, std::make_pair(-1, std::array<double, 3>{{1, 0, 0}}));
@@ -882,21 +1096,24 @@ inline std::size_t map_vertices(const Embedding& from,
         uv[std::size_t(v)] = from.uv[f][std::size_t(k)];
       }
     }
-  // cones: a face of `to` around the partner cone
+  // cones and matched landmarks: a face of `to` around the partner
   std::vector<int> cone_of(nv, -1);
   for(std::size_t i = 0; i < from.cones.size(); ++i)
     cone_of[std::size_t(from.cones[i])] = to.cones[i];
+  for(const auto& p : exact)
+    cone_of[std::size_t(p.first)] = p.second;
+  std::vector<std::pair<int, int>> corner_of(num_vertices(to.mesh->sm), std::make_pair(-1, 0));
+  for(std::size_t f = 0; f < to.mesh->corners.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+      if(corner_of[std::size_t(to.mesh->corners[f][std::size_t(k)])].first < 0)
+        corner_of[std::size_t(to.mesh->corners[f][std::size_t(k)])] = std::make_pair(int(f), k);
   std::size_t unlocated = 0;
   for(std::size_t v = 0; v < nv; ++v) {
     if(cone_of[v] >= 0) {
-      for(std::size_t f = 0; f < to.mesh->corners.size() && images[v].first < 0; ++f)
-        for(int k = 0; k < 3; ++k)
-          if(to.mesh->corners[f][std::size_t(k)] == cone_of[v]) {
-            std::array<double, 3> w = {{0, 0, 0}};
-            w[std::size_t(k)] = 1;
-            images[v] = std::make_pair(int(f), w);
-            break;
-          }
+      const auto c = corner_of[std::size_t(cone_of[v])];
+      std::array<double, 3> w = {{0, 0, 0}};
+      w[std::size_t(c.second)] = 1;
+      images[v] = std::make_pair(c.first, w);
       continue;
     }
     int f = -1;
@@ -933,6 +1150,119 @@ struct Trial
   std::size_t error_count = 0;
   double error_mean = 0, error_max = 0;
 };
+
+// Lowers the distortion of both embeddings of `t` and pulls its non-cone landmark pairs onto each
+// other (see `Orbifold_initialization_options::minimize_distortion`), then maps the vertices
+// again, the cones and the matched landmarks exactly. Both embeddings are optimized together:
+// their energies summed, each landmark link pulling both ends, so that each embedding takes half
+// of every correction. `tutte_energy` receives the energies of the given embeddings (also without
+// the minimization), `final_energy` those of the result. Returns an empty string, or why the
+// embeddings were left as they were.
+inline std::string minimize_distortion(const Plain_mesh (&pm)[2],
+                                       const std::vector<std::size_t>* const (&lm)[2],
+                                       const Orbifold_initialization_options& options,
+                                       Trial& t,
+                                       std::array<double, 2>& tutte_energy,
+                                       std::array<double, 2>& final_energy,
+                                       std::size_t& iterations,
+                                       std::size_t& matched) {
+  Seamless_mesh sm[2];
+  std::vector<int> variable_of[2];
+  std::vector<std::array<double, 2>> start[2];
+  int first = 0;
+  for(int s = 0; s < 2; ++s) {
+    const std::string error =
+        make_seamless_mesh(pm[s], t.emb[s], first, sm[s], variable_of[s], start[s]);
+    if(!error.empty())
+      return std::string("mesh ") + (s == 0 ? "A" : "B") + ": " + error;
+    first += int(start[s].size());
+  }
+  Eigen::VectorXd x(2 * first);
+  for(int s = 0, offset = 0; s < 2; offset += int(start[s].size()), ++s)
+    for(std::size_t i = 0; i < start[s].size(); ++i) {
+      x[2 * (offset + int(i))] = start[s][i][0];
+      x[2 * (offset + int(i)) + 1] = start[s][i][1];
+    }
+  // links: landmark i of B onto the copy of it nearest to landmark i of A
+  std::vector<Landmark_link> links;
+  std::vector<std::pair<int, int>> pairs;
+  if(options.minimize_distortion && options.match_landmarks)
+    for(std::size_t i = 0; i < lm[0]->size(); ++i) {
+      const int va = variable_of[0][(*lm[0])[i]], vb = variable_of[1][(*lm[1])[i]];
+      if(va < 0 || vb < 0)
+        continue; // a cone
+      Landmark_link l;
+      l.a = va;
+      l.b = vb;
+      l.length_scale = std::sqrt(sm[0].length_scale * sm[1].length_scale);
+      double best = std::numeric_limits<double>::infinity();
+      for(const Motion& g : t.emb[1].tiles) {
+        const auto q = g.apply(x[2 * vb], x[2 * vb + 1]);
+        const double d = std::hypot(q[0] - x[2 * va], q[1] - x[2 * va + 1]);
+        if(d < best) {
+          best = d;
+          l.motion = g;
+        }
+      }
+      links.push_back(l);
+      pairs.emplace_back(int((*lm[0])[i]), int((*lm[1])[i]));
+    }
+  Seamless_distortion_minimizer minimizer({&sm[0], &sm[1]}, links, std::size_t(first));
+  for(int s = 0; s < 2; ++s)
+    tutte_energy[std::size_t(s)] = minimizer.mesh_energy(std::size_t(s), x);
+  final_energy = tutte_energy;
+  if(!options.minimize_distortion)
+    return std::string();
+  if(!std::isfinite(tutte_energy[0]) || !std::isfinite(tutte_energy[1]))
+    return "an orbifold Tutte embedding has a collapsed triangle";
+  Distortion_options o;
+  o.max_iterations = options.max_distortion_iterations;
+  o.max_stage_iterations = (std::max)(std::size_t(10), options.max_distortion_iterations / 5);
+  const Distortion_report report = minimizer.minimize(x, o);
+  iterations = report.iterations;
+  if(!report.ok)
+    return "the distortion minimization failed";
+  for(int s = 0; s < 2; ++s) {
+    apply_variables(sm[s], x, options, t.emb[s]);
+    final_energy[std::size_t(s)] = report.mesh_energy[std::size_t(s)];
+  }
+  // the links made exact map vertex to vertex
+  std::vector<std::pair<int, int>> exact[2];
+  for(std::size_t i = 0; i < links.size(); ++i)
+    if(minimizer.link_residual(links[i], x) <= 1e-12) {
+      exact[0].push_back(pairs[i]);
+      exact[1].emplace_back(pairs[i].second, pairs[i].first);
+    }
+  matched = t.emb[0].cones.size() + exact[0].size();
+  for(int s = 0; s < 2; ++s)
+    t.unlocated[s] = map_vertices(t.emb[s], t.emb[1 - s], exact[s], t.images[s]);
+  return std::string();
+}
+
+// The mean and largest distance between the images of the non-cone landmarks and their partners,
+// both directions, relative to the target's diagonal.
+inline void landmark_errors(const Plain_mesh (&pm)[2],
+                            const std::vector<std::size_t>* const (&lm)[2],
+                            Trial& t) {
+  double sum = 0;
+  t.error_count = 0;
+  t.error_max = 0;
+  for(std::size_t i = 0; i < lm[0]->size(); ++i) {
+    if(std::find(t.cones.begin(), t.cones.end(), i) != t.cones.end())
+      continue;
+    ++t.error_count;
+    for(int s = 0; s < 2; ++s) {
+      const auto& img = t.images[s][(*lm[s])[i]];
+      const P3 p = point_on(pm[1 - s], img.first, img.second);
+      const double d =
+          std::sqrt(CGAL::squared_distance(p, pm[1 - s].sm.point(Sv((*lm[1 - s])[i])))) /
+          pm[1 - s].diagonal;
+      sum += d;
+      t.error_max = (std::max)(t.error_max, d);
+    }
+  }
+  t.error_mean = t.error_count > 0 ? sum / double(2 * t.error_count) : 0.;
+}
 
 } // namespace Orbifold
 } // namespace internal
@@ -1007,7 +1337,7 @@ compute_orbifold_initial_images(const TriangleMesh& a,
   }
 
   // landmarks
-  const std::vector<std::size_t>* lm[2] = {&landmarks_a, &landmarks_b};
+  const std::vector<std::size_t>* const lm[2] = {&landmarks_a, &landmarks_b};
   if(landmarks_a.size() != landmarks_b.size())
     return fail(ORBIFOLD_INVALID_LANDMARKS,
                 "the landmark lists differ in length (A: " + std::to_string(landmarks_a.size()) +
@@ -1154,24 +1484,8 @@ compute_orbifold_initial_images(const TriangleMesh& a,
       continue;
     }
     for(int s = 0; s < 2; ++s)
-      trial.unlocated[s] = O::map_vertices(trial.emb[s], trial.emb[1 - s], trial.images[s]);
-    // landmark error on the non-cone landmarks, both directions
-    double sum = 0;
-    for(std::size_t i = 0; i < n; ++i) {
-      if(std::find(cand.begin(), cand.end(), i) != cand.end())
-        continue;
-      ++trial.error_count;
-      for(int s = 0; s < 2; ++s) {
-        const auto& img = trial.images[s][(*lm[s])[i]];
-        const O::P3 p = O::point_on(pm[1 - s], img.first, img.second);
-        const double d =
-            std::sqrt(CGAL::squared_distance(p, pm[1 - s].sm.point(O::Sv((*lm[1 - s])[i])))) /
-            pm[1 - s].diagonal;
-        sum += d;
-        trial.error_max = (std::max)(trial.error_max, d);
-      }
-    }
-    trial.error_mean = trial.error_count > 0 ? sum / double(2 * trial.error_count) : 0.;
+      trial.unlocated[s] = O::map_vertices(trial.emb[s], trial.emb[1 - s], {}, trial.images[s]);
+    O::landmark_errors(pm, lm, trial);
     // an embedding without collapsed triangles is preferred, then the lower error
     const bool collapsed = trial.emb[0].collapsed + trial.emb[1].collapsed > 0;
     ranking.push_back({collapsed ? 1 : 0, trial.error_mean, cand});
@@ -1191,6 +1505,20 @@ compute_orbifold_initial_images(const TriangleMesh& a,
   });
   for(const auto& t : ranking)
     r.cone_subsets_by_preference.push_back(std::get<2>(t));
+
+  // lower the distortion, match the landmarks
+  for(int s = 0; s < 2; ++s)
+    r.tutte_energy[std::size_t(s)] = r.embedding_energy[std::size_t(s)] =
+        std::numeric_limits<double>::infinity();
+  r.matched_landmarks = best.cones.size();
+  {
+    const std::string error =
+        O::minimize_distortion(pm, lm, options, best, r.tutte_energy, r.embedding_energy,
+                               r.distortion_iterations, r.matched_landmarks);
+    if(!error.empty() && options.minimize_distortion)
+      r.message = "the distortion was not lowered: " + error;
+    O::landmark_errors(pm, lm, best);
+  }
 
   // write the images
   std::vector<face_descriptor> fd[2];
