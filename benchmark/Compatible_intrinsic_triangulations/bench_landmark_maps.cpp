@@ -5,13 +5,16 @@
 // {"benchmark": "landmark_maps", "results": [{"pair", "variant", "ok", "cones", "seconds",
 //  "tutte_energy": [A, B], "embedding_energy": [A, B], "min_area_ratio": [A, B],
 //  "matched_landmarks", "landmarks", "landmark_error_mean", "landmark_error_max",
-//  "chordal_map_energy", "cit", "incompatible_edges", "cit_energy", "cit_seconds"}, ...]}
+//  "chordal_map_energy", "distortion_stages", "area_weight", "cit_builds", "cit",
+//  "incompatible_edges", "cit_energy", "cit_seconds"}, ...]}
 //
 // Variants: "tutte" (orbifold Tutte, no conductivity update), "reweighted" (the default
 // initialization), "low_distortion" (Orbifold_initialization_options::minimize_distortion with
-// every landmark matched). `chordal_map_energy` is the area-weighted symmetric Dirichlet energy
-// of the maps from the faces of A to the triangles spanned by their corners' images on B (the
-// surfaces scaled to equal area): an estimate of the map's energy that needs no CIT.
+// every landmark matched: the CIT is built from each stage's images until one builds, as
+// initialize_from_landmarks() does; "seconds" includes those builds). `chordal_map_energy` is the
+// area-weighted symmetric Dirichlet energy of the maps from the faces of A to the triangles spanned
+// by their corners' images on B (the surfaces scaled to equal area): an estimate of the map's
+// energy that needs no CIT.
 //
 // Usage: bench_landmark_maps [--data-dir DIR] [--models 381,382,383,384,385]
 //                            [--variants tutte,reweighted,low_distortion]
@@ -154,8 +157,25 @@ int main(int argc, char** argv) {
           o.max_reweighting_iterations = 0;
         else if(variant == "low_distortion")
           o.minimize_distortion = true;
-        const CIT::Orbifold_initialization_result r =
-            CIT::compute_orbifold_initial_images(a, b, landmarks[i], landmarks[j], ab, ba, o);
+        // the CIT is built from every set of images written (each stage of the distortion
+        // minimization, or the Tutte images); the first that builds is kept
+        Cit cit(a, b);
+        CIT::Initialization_options io;
+        io.fix_anchors = true;
+        CIT::Error_code ec = CIT::ERROR_NOT_COMPATIBLE;
+        double cit_seconds = 0;
+        std::size_t builds = 0;
+        auto build = [&]() {
+          const auto t0 = std::chrono::steady_clock::now();
+          ec = cit.initialize(ab, ba, io);
+          cit_seconds +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          ++builds;
+          return ec == CIT::OK;
+        };
+        const CIT::Orbifold_initialization_result r = CIT::compute_orbifold_initial_images(
+            a, b, landmarks[i], landmarks[j], ab, ba, o, get(CGAL::vertex_point, a),
+            get(CGAL::vertex_point, b), build);
         std::ostringstream os;
         os << (first ? "\n" : ",\n") << "{\"pair\": \"" << models[i] << "-" << models[j]
            << "\", \"variant\": \"" << variant << "\", \"ok\": " << (r.ok ? "true" : "false");
@@ -173,20 +193,16 @@ int main(int argc, char** argv) {
              << ", \"landmarks\": " << landmarks[i].size()
              << ", \"landmark_error_mean\": " << number(r.landmark_error_mean)
              << ", \"landmark_error_max\": " << number(r.landmark_error_max)
-             << ", \"chordal_map_energy\": " << number(chordal_map_energy(a, b, ab));
-          Cit cit(a, b);
-          CIT::Initialization_options io;
-          io.fix_anchors = true;
-          const auto t0 = std::chrono::steady_clock::now();
-          const CIT::Error_code ec = cit.initialize(ab, ba, io);
-          const double seconds =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+             << ", \"chordal_map_energy\": " << number(chordal_map_energy(a, b, ab))
+             << ", \"distortion_stages\": " << r.distortion_stages
+             << ", \"area_weight\": " << number(r.distortion_area_weight)
+             << ", \"cit_builds\": " << builds;
           os << ", \"cit\": \"" << (ec == CIT::OK ? "ok" : CIT::get_error_message(ec))
              << "\", \"incompatible_edges\": "
              << (ec == CIT::ERROR_INCOMPATIBLE_CONNECTIVITY ? cit.number_of_incompatible_edges()
                                                             : 0)
              << ", \"cit_energy\": " << (ec == CIT::OK ? number(cit.energy()) : "null")
-             << ", \"cit_seconds\": " << number(seconds);
+             << ", \"cit_seconds\": " << number(cit_seconds);
         } else {
           os << ", \"message\": \"" << r.message << "\"";
         }

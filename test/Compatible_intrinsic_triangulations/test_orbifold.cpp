@@ -357,6 +357,49 @@ TEST_CASE("symmetric Dirichlet density: value, gradient and Hessian", "[orbifold
   }
 }
 
+TEST_CASE("conformal density: value, gradient and Hessian", "[orbifold][distortion]") {
+  namespace O = CIT::internal::Orbifold;
+  double f = 0;
+  for(double w : {0., 0.1, 1.}) {
+    // a similarity: MIPS 2, the area term 2 w at unit area, zero gradient there
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    REQUIRE(O::conformal_density({{0.6, -0.8, 0.8, 0.6}}, w, f, &g, nullptr));
+    CHECK(f == Approx(2 + 2 * w));
+    CHECK(g.norm() == Approx(0.).margin(1e-12));
+    // a scaled rotation keeps MIPS at 2
+    REQUIRE(O::conformal_density({{2, 0, 0, 2}}, w, f, nullptr, nullptr));
+    CHECK(f == Approx(2 + w * (4 + 0.25)));
+    CHECK(!O::conformal_density({{1, 0, 0, -1}}, w, f, nullptr, nullptr));
+    const std::array<double, 4> points[] = {
+        {{1.1, 0.05, -0.02, 0.95}}, {{0.8, 0.1, 0.0, 1.3}}, {{3.0, 2.5, 0.1, 0.2}}};
+    for(const auto& j : points) {
+      Eigen::Vector4d gj = Eigen::Vector4d::Zero();
+      Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+      REQUIRE(O::conformal_density(j, w, f, &gj, &H));
+      const double h = 1e-6;
+      Eigen::Matrix4d H_fd;
+      for(int i = 0; i < 4; ++i) {
+        std::array<double, 4> jp = j, jm = j;
+        jp[std::size_t(i)] += h;
+        jm[std::size_t(i)] -= h;
+        double fp = 0, fm = 0;
+        Eigen::Vector4d gp = Eigen::Vector4d::Zero(), gm = Eigen::Vector4d::Zero();
+        REQUIRE(O::conformal_density(jp, w, fp, &gp, nullptr));
+        REQUIRE(O::conformal_density(jm, w, fm, &gm, nullptr));
+        CHECK((fp - fm) / (2 * h) == Approx(gj[i]).epsilon(1e-6).margin(1e-7));
+        H_fd.col(i) = (gp - gm) / (2 * h);
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> exact(0.5 * (H_fd + H_fd.transpose()));
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> projected(H);
+      CHECK(projected.eigenvalues().minCoeff() >= -1e-9);
+      if(exact.eigenvalues().minCoeff() > 1e-6) {
+        INFO("w = " << w << ", J = " << j[0] << " " << j[1] << " " << j[2] << " " << j[3]);
+        CHECK((H - H_fd).norm() <= 1e-5 * H.norm());
+      }
+    }
+  }
+}
+
 namespace {
 
 // A planar n x n grid of unit squares as a seamless mesh: boundary vertices are constants, the
@@ -481,6 +524,7 @@ TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
   CHECK(tutte.embedding_energy == tutte.tutte_energy);
   o.minimize_distortion = true;
   o.cones = tutte.cones;
+  o.distortion_area_weights = {0.1}; // one conformal stage (all of them: see the next test)
   const CIT::Orbifold_initialization_result r =
       CIT::compute_orbifold_initial_images(a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o);
   INFO(r.message);
@@ -501,6 +545,8 @@ TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
     CHECK(r.unlocated_points[std::size_t(s)] == 0);
   }
   CHECK(r.tutte_energy == tutte.tutte_energy);
+  CHECK(r.distortion_stages == 1);
+  CHECK(r.distortion_area_weight == 0.1);
   // every landmark maps exactly onto its partner, vertex to vertex, both ways
   CHECK(r.matched_landmarks == a.landmarks.size());
   CHECK(r.landmark_error_max <= 1e-9);
@@ -559,4 +605,45 @@ TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
       ++outside;
   }
   CHECK(outside == 0);
+}
+
+TEST_CASE("SHREC pair: CIT from the low-distortion images, every landmark an anchor",
+          "[orbifold][distortion][shrec]") {
+  Shrec a, b;
+  if(!load_shrec(384, a) || !load_shrec(381, b))
+    return;
+  CIT::Orbifold_initialization_options o;
+  o.minimize_distortion = true;
+  o.fallback_reweighting_target_area_ratios.clear();
+  Image_map ab = a.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  Image_map ba = b.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  Cit cit(a.mesh, b.mesh);
+  CIT::Initialization_options io;
+  io.fix_anchors = true;
+  const CIT::Landmark_initialization_result lr =
+      CIT::initialize_from_landmarks(cit, a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o, io);
+  const CIT::Orbifold_initialization_result& r = lr.orbifold;
+  INFO(r.message << " / " << cit.message());
+  REQUIRE(lr.ok());
+  std::cout << "low-distortion CIT 384-381: " << r.distortion_stages << " stages (area weight "
+            << r.distortion_area_weight << "), " << lr.cit_builds << " builds, energy "
+            << cit.energy() << ", matched " << r.matched_landmarks << ", " << lr.seconds << " s\n";
+  // one build per stage, the stages in order of decreasing weight, stopped at the first CIT
+  CHECK(lr.cit_builds == r.distortion_stages);
+  REQUIRE(r.distortion_stages >= 1);
+  CHECK(r.distortion_area_weight == o.distortion_area_weights[r.distortion_stages - 1]);
+  CHECK(r.matched_landmarks == a.landmarks.size());
+  CHECK(r.landmark_error_max <= 1e-9);
+  for(int s = 0; s < 2; ++s) {
+    CHECK(r.flipped_triangles[std::size_t(s)] == 0);
+    CHECK(r.collapsed_triangles[std::size_t(s)] == 0);
+  }
+  CHECK(cit.is_valid(ab, ba, &std::cerr));
+  CHECK(std::isfinite(cit.energy()));
+  // every landmark is an anchor on both sides (input vertices keep their index)
+  for(std::size_t i = 0; i < a.landmarks.size(); ++i) {
+    INFO("landmark " << i);
+    CHECK(cit.vertex_kind(0, int(a.landmarks[i])) == Cit::ANCHOR);
+    CHECK(cit.vertex_kind(1, int(b.landmarks[i])) == Cit::ANCHOR);
+  }
 }

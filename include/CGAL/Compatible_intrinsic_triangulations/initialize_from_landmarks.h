@@ -81,21 +81,29 @@ initialize_from_landmarks(Cit& cit,
   typedef std::chrono::steady_clock Clock;
   const auto t0 = Clock::now();
   Landmark_initialization_result result;
-  result.orbifold =
-      compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, options);
+  // the CIT is built from every set of images written (each stage of the distortion
+  // minimization, or the Tutte images), and the first that builds is kept
+  bool built = false;
+  auto build = [&]() {
+    ++result.cit_builds;
+    result.cit_status = cit.initialize(a_to_b, b_to_a, init);
+    built = result.cit_status == OK;
+    return built;
+  };
+  auto images = [&](const Orbifold_initialization_options& o) {
+    return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o,
+                                           get(CGAL::vertex_point, a), get(CGAL::vertex_point, b),
+                                           build);
+  };
+  result.orbifold = images(options);
   result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;
   auto finish = [&]() {
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
   };
-  if(!result.orbifold.ok)
+  if(!result.orbifold.ok || built)
     return finish();
   const Orbifold_initialization_result first = result.orbifold;
-  auto build = [&]() {
-    ++result.cit_builds;
-    result.cit_status = cit.initialize(a_to_b, b_to_a, init);
-    return result.cit_status == OK;
-  };
   // the cone subsets to try: the first (given or chosen), then, for automatic cones, the others
   std::vector<std::vector<std::size_t>> subsets(1, first.cones);
   if(first.cones_chosen_automatically)
@@ -111,8 +119,7 @@ initialize_from_landmarks(Cit& cit,
         Orbifold_initialization_options o = options;
         o.cones = subsets[k];
         o.reweighting_target_area_ratio = targets[j];
-        const Orbifold_initialization_result next =
-            compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o);
+        const Orbifold_initialization_result next = images(o);
         if(j > 0)
           ++result.reweighting_fallbacks;
         if(!next.ok)
@@ -122,9 +129,9 @@ initialize_from_landmarks(Cit& cit,
         result.orbifold.cone_trials = first.cone_trials;
         result.orbifold.cone_subsets_by_preference = first.cone_subsets_by_preference;
         result.reweighting_target_area_ratio = targets[j];
+        if(built)
+          return finish();
       }
-      if(build())
-        return finish();
     }
     if(k + 1 < subsets.size())
       ++result.cone_retries;

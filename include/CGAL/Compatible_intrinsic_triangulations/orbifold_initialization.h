@@ -88,13 +88,22 @@ struct Orbifold_initialization_options
   /// Dirichlet energy of both embeddings is minimized by Newton steps that never flip or
   /// collapse a triangle, with the seams exact (the embeddings stay seamless and bijective), and,
   /// with `match_landmarks`, every non-cone landmark pair is pulled onto one point of the
-  /// orbifold. Off (the default): the orbifold Tutte embeddings (with conductivity updates) are
-  /// the result. The maps this gives are far less distorted (see the user manual), but the CIT
-  /// construction does not yet succeed from most of them, hence opt-in for now.
+  /// orbifold (see `distortion_area_weights` for the energy). Off (the default): the orbifold
+  /// Tutte embeddings (with conductivity updates) are the result. Opt-in for now: it takes about
+  /// a minute on pairs of 10k faces and has been measured on few pairs (see the user manual).
   bool minimize_distortion = false;
   /// with `minimize_distortion`: make every landmark map exactly onto its partner (not only the
   /// cones), so that all landmarks become vertex-to-vertex images (anchors of the CIT)
   bool match_landmarks = true;
+  /// the energy of the distortion minimization. Empty: the symmetric Dirichlet energy. Otherwise
+  /// a conformal energy, Hormann and Greiner's MIPS \f$\sigma_1/\sigma_2 + \sigma_2/\sigma_1\f$
+  /// plus \f$w (\sigma_1\sigma_2 + 1/(\sigma_1\sigma_2))\f$ for the area distortion, minimized
+  /// for each weight \f$w\f$ of the list in turn, each stage starting from the previous one.
+  /// A CIT is built most easily from a map that preserves angles (the intrinsic Delaunay
+  /// triangulations of corresponding points then agree), and a map that also preserves areas has
+  /// a lower energy: `initialize_from_landmarks()` keeps the first stage (largest weight) from
+  /// which the CIT builds. Without a CIT to test, the images of the last stage are the result.
+  std::vector<double> distortion_area_weights = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 0.};
   /// largest number of Newton iterations of the distortion minimization before the landmarks
   /// are pulled together (each penalty stage then has at most a fifth of it)
   std::size_t max_distortion_iterations = 300;
@@ -170,6 +179,11 @@ struct Orbifold_initialization_result
   std::size_t distortion_iterations = 0;
   /// landmarks (cones included) whose images are exactly their partners, in both directions
   std::size_t matched_landmarks = 0;
+  /// stages of the distortion minimization run (see
+  /// `Orbifold_initialization_options::distortion_area_weights`)
+  std::size_t distortion_stages = 0;
+  /// the area weight of the last stage run (negative: the symmetric Dirichlet energy)
+  double distortion_area_weight = -1;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
 
@@ -1165,7 +1179,9 @@ inline std::string minimize_distortion(const Plain_mesh (&pm)[2],
                                        std::array<double, 2>& tutte_energy,
                                        std::array<double, 2>& final_energy,
                                        std::size_t& iterations,
-                                       std::size_t& matched) {
+                                       std::size_t& matched,
+                                       double& area_weight,
+                                       const std::function<bool()>& stage_done) {
   Seamless_mesh sm[2];
   std::vector<int> variable_of[2];
   std::vector<std::array<double, 2>> start[2];
@@ -1218,24 +1234,36 @@ inline std::string minimize_distortion(const Plain_mesh (&pm)[2],
   Distortion_options o;
   o.max_iterations = options.max_distortion_iterations;
   o.max_stage_iterations = (std::max)(std::size_t(10), options.max_distortion_iterations / 5);
-  const Distortion_report report = minimizer.minimize(x, o);
-  iterations = report.iterations;
-  if(!report.ok)
-    return "the distortion minimization failed";
-  for(int s = 0; s < 2; ++s) {
-    apply_variables(sm[s], x, options, t.emb[s]);
-    final_energy[std::size_t(s)] = report.mesh_energy[std::size_t(s)];
-  }
-  // the links made exact map vertex to vertex
-  std::vector<std::pair<int, int>> exact[2];
-  for(std::size_t i = 0; i < links.size(); ++i)
-    if(minimizer.link_residual(links[i], x) <= 1e-12) {
-      exact[0].push_back(pairs[i]);
-      exact[1].emplace_back(pairs[i].second, pairs[i].first);
+  // one stage per area weight (warm-started), or one symmetric Dirichlet stage
+  std::vector<double> weights = options.distortion_area_weights;
+  if(weights.empty())
+    weights.push_back(-1.);
+  for(double w : weights) {
+    o.area_weight = w;
+    const Distortion_report report = minimizer.minimize(x, o);
+    iterations += report.iterations;
+    if(!report.ok)
+      return "the distortion minimization failed";
+    if(report.final_penalty > 0) // the links are matched: later stages keep them so
+      o.initial_penalty = report.final_penalty;
+    area_weight = w;
+    for(int s = 0; s < 2; ++s) {
+      apply_variables(sm[s], x, options, t.emb[s]);
+      final_energy[std::size_t(s)] = minimizer.mesh_energy(std::size_t(s), x, -1.);
     }
-  matched = t.emb[0].cones.size() + exact[0].size();
-  for(int s = 0; s < 2; ++s)
-    t.unlocated[s] = map_vertices(t.emb[s], t.emb[1 - s], exact[s], t.images[s]);
+    // the links made exact map vertex to vertex
+    std::vector<std::pair<int, int>> exact[2];
+    for(std::size_t i = 0; i < links.size(); ++i)
+      if(minimizer.link_residual(links[i], x) <= 1e-12) {
+        exact[0].push_back(pairs[i]);
+        exact[1].emplace_back(pairs[i].second, pairs[i].first);
+      }
+    matched = t.emb[0].cones.size() + exact[0].size();
+    for(int s = 0; s < 2; ++s)
+      t.unlocated[s] = map_vertices(t.emb[s], t.emb[1 - s], exact[s], t.images[s]);
+    if(stage_done && stage_done())
+      break;
+  }
   return std::string();
 }
 
@@ -1296,6 +1324,11 @@ inline void landmark_errors(const Plain_mesh (&pm)[2],
 /// \param a_to_b, b_to_a receive the images; unchanged on failure
 /// \param options orbifold type, weights, cones, tolerances
 /// \param vpm_a, vpm_b the vertex point maps
+/// \param accept if not empty, called each time images are written into the maps (after each
+///   stage of the distortion minimization, see
+///   `Orbifold_initialization_options::distortion_area_weights`, or once for the Tutte images);
+///   returning `true` stops the minimization there, with those images in the maps and the
+///   result's figures theirs (`initialize_from_landmarks()` builds the CIT in it)
 ///
 /// \returns the outcome, the cones used and the quality figures
 template <class TriangleMesh, class ImageMapA, class ImageMapB, class VPMA, class VPMB>
@@ -1308,7 +1341,8 @@ compute_orbifold_initial_images(const TriangleMesh& a,
                                 ImageMapB b_to_a,
                                 const Orbifold_initialization_options& options,
                                 VPMA vpm_a,
-                                VPMB vpm_b) {
+                                VPMB vpm_b,
+                                const std::function<bool()>& accept = {}) {
   namespace O = internal::Orbifold;
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
@@ -1506,27 +1540,14 @@ compute_orbifold_initial_images(const TriangleMesh& a,
   for(const auto& t : ranking)
     r.cone_subsets_by_preference.push_back(std::get<2>(t));
 
-  // lower the distortion, match the landmarks
-  for(int s = 0; s < 2; ++s)
-    r.tutte_energy[std::size_t(s)] = r.embedding_energy[std::size_t(s)] =
-        std::numeric_limits<double>::infinity();
-  r.matched_landmarks = best.cones.size();
-  {
-    const std::string error =
-        O::minimize_distortion(pm, lm, options, best, r.tutte_energy, r.embedding_energy,
-                               r.distortion_iterations, r.matched_landmarks);
-    if(!error.empty() && options.minimize_distortion)
-      r.message = "the distortion was not lowered: " + error;
-    O::landmark_errors(pm, lm, best);
-  }
-
-  // write the images
+  // the images of `best` into the maps, its figures into r
   std::vector<face_descriptor> fd[2];
   for(face_descriptor f : faces(a))
     fd[0].push_back(f);
   for(face_descriptor f : faces(b))
     fd[1].push_back(f);
-  {
+  auto publish = [&]() {
+    O::landmark_errors(pm, lm, best);
     std::size_t i = 0;
     for(auto v : vertices(a)) {
       const auto& img = best.images[0][i++];
@@ -1541,19 +1562,44 @@ compute_orbifold_initial_images(const TriangleMesh& a,
           Face_location(fd[0][std::size_t(img.first)],
                         {{FT(img.second[0]), FT(img.second[1]), FT(img.second[2])}}));
     }
+    r.cones = best.cones;
+    for(int s = 0; s < 2; ++s) {
+      r.flipped_triangles[std::size_t(s)] = best.emb[s].flipped;
+      r.collapsed_triangles[std::size_t(s)] = best.emb[s].collapsed;
+      r.min_area_ratio[std::size_t(s)] = best.emb[s].min_area_ratio;
+      r.collapsed_before_reweighting[std::size_t(s)] = best.emb[s].collapsed_before_reweighting;
+      r.reweighting_iterations[std::size_t(s)] = best.emb[s].reweighting_iterations;
+      r.unlocated_points[std::size_t(s)] = best.unlocated[s];
+    }
+    r.number_of_error_landmarks = best.error_count;
+    r.landmark_error_mean = best.error_mean;
+    r.landmark_error_max = best.error_max;
+    r.ok = true;
+    r.status = ORBIFOLD_OK;
+    r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+
+  // lower the distortion, match the landmarks; each stage's images are published and offered
+  for(int s = 0; s < 2; ++s)
+    r.tutte_energy[std::size_t(s)] = r.embedding_energy[std::size_t(s)] =
+        std::numeric_limits<double>::infinity();
+  r.matched_landmarks = best.cones.size();
+  bool accepted = false;
+  const std::string error = O::minimize_distortion(
+      pm, lm, options, best, r.tutte_energy, r.embedding_energy, r.distortion_iterations,
+      r.matched_landmarks, r.distortion_area_weight, [&]() {
+        ++r.distortion_stages;
+        publish();
+        accepted = accept && accept();
+        return accepted;
+      });
+  if(!error.empty() && options.minimize_distortion)
+    r.message = "the distortion was not lowered: " + error;
+  if(r.distortion_stages == 0) { // the Tutte images
+    publish();
+    if(accept)
+      accept();
   }
-  r.cones = best.cones;
-  for(int s = 0; s < 2; ++s) {
-    r.flipped_triangles[std::size_t(s)] = best.emb[s].flipped;
-    r.collapsed_triangles[std::size_t(s)] = best.emb[s].collapsed;
-    r.min_area_ratio[std::size_t(s)] = best.emb[s].min_area_ratio;
-    r.collapsed_before_reweighting[std::size_t(s)] = best.emb[s].collapsed_before_reweighting;
-    r.reweighting_iterations[std::size_t(s)] = best.emb[s].reweighting_iterations;
-    r.unlocated_points[std::size_t(s)] = best.unlocated[s];
-  }
-  r.number_of_error_landmarks = best.error_count;
-  r.landmark_error_mean = best.error_mean;
-  r.landmark_error_max = best.error_max;
   r.ok = true;
   r.status = ORBIFOLD_OK;
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

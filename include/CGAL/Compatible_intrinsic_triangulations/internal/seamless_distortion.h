@@ -114,6 +114,7 @@ struct Distortion_options
   double penalty_growth = 10;            // mu multiplied by this between stages
   std::size_t max_penalty_stages = 14;
   double snap_residual = 1e-7; // links closer than this (times L) are snapped
+  double area_weight = -1;     // < 0: symmetric Dirichlet; >= 0: conformal_density() with it
   double step_fraction = 0.9;  // of the largest step that keeps every area positive
 };
 
@@ -126,8 +127,53 @@ struct Distortion_report
   std::size_t iterations = 0;      // Newton iterations in all
   std::size_t penalty_stages = 0;
   std::size_t links_snapped = 0; // links made exact
+  double final_penalty = 0;      // mu of the last penalty stage
   double max_link_residual = 0;  // before the snap, relative to L
 };
+
+// Projects a symmetric 4x4 matrix onto the positive semi-definite cone.
+inline Eigen::Matrix4d psd_projection(const Eigen::Matrix4d& H) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
+  Eigen::Vector4d lambda = eig.eigenvalues();
+  if(lambda.minCoeff() >= 0)
+    return H;
+  for(int i = 0; i < 4; ++i)
+    lambda[i] = (std::max)(lambda[i], 0.);
+  return eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+// The conformal density f(J) = |J|^2 / det + w (det + 1 / det) of a 2x2 J (row-major): its first
+// term, sigma_1 / sigma_2 + sigma_2 / sigma_1 (Hormann and Greiner's MIPS energy), is 2 exactly
+// for a similarity and measures the angle distortion alone; the second, weighted by w >= 0,
+// measures the area distortion (2 for an area-preserving J). Gradient and projected Hessian as
+// for `symmetric_dirichlet_density()`. Returns false if det J <= 0.
+inline bool conformal_density(const std::array<double, 4>& j,
+                              double w,
+                              double& f,
+                              Eigen::Vector4d* grad,
+                              Eigen::Matrix4d* hessian) {
+  const double d = j[0] * j[3] - j[1] * j[2];
+  if(!(d > 0))
+    return false;
+  const double n2 = j[0] * j[0] + j[1] * j[1] + j[2] * j[2] + j[3] * j[3];
+  f = n2 / d + w * (d + 1 / d);
+  if(grad == nullptr)
+    return true;
+  const Eigen::Vector4d J(j[0], j[1], j[2], j[3]);
+  const Eigen::Vector4d cof(j[3], -j[2], -j[1], j[0]); // d det / d J
+  const double id = 1 / d, id2 = id * id, id3 = id2 * id;
+  *grad = 2 * id * J + (w * (1 - id2) - n2 * id2) * cof;
+  if(hessian == nullptr)
+    return true;
+  Eigen::Matrix4d C = Eigen::Matrix4d::Zero(); // d cof / d J
+  C(0, 3) = C(3, 0) = 1;
+  C(1, 2) = C(2, 1) = -1;
+  const Eigen::Matrix4d H =
+      2 * id * Eigen::Matrix4d::Identity() - 2 * id2 * (J * cof.transpose() + cof * J.transpose()) +
+      2 * (n2 + w) * id3 * cof * cof.transpose() + (w * (1 - id2) - n2 * id2) * C;
+  *hessian = psd_projection(H);
+  return true;
+}
 
 // The symmetric Dirichlet density f(J) = |J|^2 (1 + 1/det^2) of a 2x2 J (row-major
 // j = (J00, J01, J10, J11)), its gradient and its Hessian projected onto the PSD cone.
@@ -152,18 +198,21 @@ inline bool symmetric_dirichlet_density(const std::array<double, 4>& j,
   Eigen::Matrix4d C = Eigen::Matrix4d::Zero(); // d cof / d J
   C(0, 3) = C(3, 0) = 1;
   C(1, 2) = C(2, 1) = -1;
-  Eigen::Matrix4d H = 2 * (1 + id2) * Eigen::Matrix4d::Identity() -
-                      4 * id3 * (J * cof.transpose() + cof * J.transpose()) +
-                      6 * n2 * id4 * cof * cof.transpose() - 2 * n2 * id3 * C;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(H);
-  Eigen::Vector4d lambda = eig.eigenvalues();
-  if(lambda.minCoeff() < 0) {
-    for(int i = 0; i < 4; ++i)
-      lambda[i] = (std::max)(lambda[i], 0.);
-    H = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
-  }
-  *hessian = H;
+  const Eigen::Matrix4d H = 2 * (1 + id2) * Eigen::Matrix4d::Identity() -
+                            4 * id3 * (J * cof.transpose() + cof * J.transpose()) +
+                            6 * n2 * id4 * cof * cof.transpose() - 2 * n2 * id3 * C;
+  *hessian = psd_projection(H);
   return true;
+}
+
+// The density of the minimizer: symmetric Dirichlet if area_weight < 0, else conformal.
+inline bool distortion_density(const std::array<double, 4>& j,
+                               double area_weight,
+                               double& f,
+                               Eigen::Vector4d* grad,
+                               Eigen::Matrix4d* hessian) {
+  return area_weight < 0 ? symmetric_dirichlet_density(j, f, grad, hessian)
+                         : conformal_density(j, area_weight, f, grad, hessian);
 }
 
 // The minimizer over a joint vector of points x (2 doubles per variable).
@@ -185,11 +234,16 @@ public:
 
   // the distortion energy of mesh `k` at x (infinite if a triangle is flipped or collapsed)
   double mesh_energy(std::size_t k, const Eigen::VectorXd& x) const {
+    return mesh_energy(k, x, m_area_weight);
+  }
+
+  // the same with the density of `area_weight` (negative: symmetric Dirichlet)
+  double mesh_energy(std::size_t k, const Eigen::VectorXd& x, double area_weight) const {
     const Seamless_mesh& m = *m_meshes[k];
     double e = 0;
     for(std::size_t f = 0; f < m.corners.size(); ++f) {
       double v = 0;
-      if(!symmetric_dirichlet_density(jacobian(m, f, x), v, nullptr, nullptr))
+      if(!distortion_density(jacobian(m, f, x), area_weight, v, nullptr, nullptr))
         return std::numeric_limits<double>::infinity();
       e += m.weight[f] * v;
     }
@@ -221,6 +275,7 @@ public:
   // link is within `snap_residual`; the links are then made exact by moving x[b] onto
   // motion^-1(x[a]) (kept only if no triangle flips). x must be a valid start (finite energy).
   Distortion_report minimize(Eigen::VectorXd& x, const Distortion_options& options) {
+    m_area_weight = options.area_weight;
     Distortion_report report;
     report.initial_energy = distortion_energy(x);
     if(!std::isfinite(report.initial_energy))
@@ -235,6 +290,7 @@ public:
         for(const Landmark_link& l : m_links)
           worst = (std::max)(worst, link_residual(l, x));
         report.max_link_residual = worst;
+        report.final_penalty = mu;
         if(worst <= options.snap_residual)
           break;
         mu *= options.penalty_growth;
@@ -352,7 +408,7 @@ private:
         double v = 0;
         Eigen::Vector4d gj = Eigen::Vector4d::Zero();
         Eigen::Matrix4d hj = Eigen::Matrix4d::Zero();
-        symmetric_dirichlet_density(jacobian(m, f, x), v, &gj, &hj); // x is valid: det J > 0
+        distortion_density(jacobian(m, f, x), m_area_weight, v, &gj, &hj); // x valid: det J > 0
         // D: d vec(J) / d (corner coordinates), J = X M
         const auto& M = m.inverse_reference[f];
         Eigen::Matrix<double, 4, 6> D = Eigen::Matrix<double, 4, 6>::Zero();
@@ -522,6 +578,7 @@ private:
   std::vector<std::vector<std::array<int, 36>>> m_positions;
   std::vector<std::array<int, 16>> m_link_positions;
   std::vector<int> m_diagonal;
+  double m_area_weight = -1;
   Sparse_cholesky_with_kept_ordering m_solver;
 };
 
