@@ -312,6 +312,45 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
 // ---------------------------------------------------------------------------------------------
 // Lowering the distortion of the orbifold embeddings (internal/seamless_distortion.h)
 
+namespace {
+
+// Checks a density's gradient and projected Hessian against finite differences at Jacobians
+// where its Hessian is positive definite (the projection then leaves it unchanged) and
+// elsewhere (the projection is then positive semi-definite).
+template <class Density>
+void check_density_derivatives(const Density& density) {
+  const std::array<double, 4> points[] = {
+      {{1.1, 0.05, -0.02, 0.95}}, {{0.8, 0.1, 0.0, 1.3}}, {{3.0, 2.5, 0.1, 0.2}}};
+  for(const auto& j : points) {
+    double f = 0;
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+    REQUIRE(density(j, f, &g, &H));
+    const double h = 1e-6;
+    Eigen::Matrix4d H_fd;
+    for(int i = 0; i < 4; ++i) {
+      std::array<double, 4> jp = j, jm = j;
+      jp[std::size_t(i)] += h;
+      jm[std::size_t(i)] -= h;
+      double fp = 0, fm = 0;
+      Eigen::Vector4d gp = Eigen::Vector4d::Zero(), gm = Eigen::Vector4d::Zero();
+      REQUIRE(density(jp, fp, &gp, nullptr));
+      REQUIRE(density(jm, fm, &gm, nullptr));
+      CHECK((fp - fm) / (2 * h) == Approx(g[i]).epsilon(1e-6).margin(1e-7));
+      H_fd.col(i) = (gp - gm) / (2 * h);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> exact(0.5 * (H_fd + H_fd.transpose()));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> projected(H);
+    CHECK(projected.eigenvalues().minCoeff() >= -1e-9);
+    if(exact.eigenvalues().minCoeff() > 1e-6) {
+      INFO("J = " << j[0] << " " << j[1] << " " << j[2] << " " << j[3]);
+      CHECK((H - H_fd).norm() <= 1e-5 * H.norm());
+    }
+  }
+}
+
+} // namespace
+
 TEST_CASE("symmetric Dirichlet density: value, gradient and Hessian", "[orbifold][distortion]") {
   namespace O = CIT::internal::Orbifold;
   double f = 0;
@@ -326,35 +365,10 @@ TEST_CASE("symmetric Dirichlet density: value, gradient and Hessian", "[orbifold
   // flipped and collapsed Jacobians are refused
   CHECK(!O::symmetric_dirichlet_density({{1, 0, 0, -1}}, f, nullptr, nullptr));
   CHECK(!O::symmetric_dirichlet_density({{1, 2, 2, 4}}, f, nullptr, nullptr));
-  // finite differences, at Jacobians where the Hessian is positive definite (then the projection
-  // leaves it unchanged) and elsewhere (then the projection is positive semi-definite)
-  const std::array<double, 4> points[] = {
-      {{1.1, 0.05, -0.02, 0.95}}, {{0.8, 0.1, 0.0, 1.3}}, {{3.0, 2.5, 0.1, 0.2}}};
-  for(const auto& j : points) {
-    Eigen::Vector4d g = Eigen::Vector4d::Zero();
-    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
-    REQUIRE(O::symmetric_dirichlet_density(j, f, &g, &H));
-    const double h = 1e-6;
-    Eigen::Matrix4d H_fd;
-    for(int i = 0; i < 4; ++i) {
-      std::array<double, 4> jp = j, jm = j;
-      jp[std::size_t(i)] += h;
-      jm[std::size_t(i)] -= h;
-      double fp = 0, fm = 0;
-      Eigen::Vector4d gp = Eigen::Vector4d::Zero(), gm = Eigen::Vector4d::Zero();
-      REQUIRE(O::symmetric_dirichlet_density(jp, fp, &gp, nullptr));
-      REQUIRE(O::symmetric_dirichlet_density(jm, fm, &gm, nullptr));
-      CHECK((fp - fm) / (2 * h) == Approx(g[i]).epsilon(1e-6).margin(1e-7));
-      H_fd.col(i) = (gp - gm) / (2 * h);
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> exact(0.5 * (H_fd + H_fd.transpose()));
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> projected(H);
-    CHECK(projected.eigenvalues().minCoeff() >= -1e-9);
-    if(exact.eigenvalues().minCoeff() > 1e-6) {
-      INFO("J = " << j[0] << " " << j[1] << " " << j[2] << " " << j[3]);
-      CHECK((H - H_fd).norm() <= 1e-5 * H.norm());
-    }
-  }
+  check_density_derivatives(
+      [](const std::array<double, 4>& j, double& v, Eigen::Vector4d* g, Eigen::Matrix4d* H) {
+        return O::symmetric_dirichlet_density(j, v, g, H);
+      });
 }
 
 TEST_CASE("conformal density: value, gradient and Hessian", "[orbifold][distortion]") {
@@ -370,33 +384,10 @@ TEST_CASE("conformal density: value, gradient and Hessian", "[orbifold][distorti
     REQUIRE(O::conformal_density({{2, 0, 0, 2}}, w, f, nullptr, nullptr));
     CHECK(f == Approx(2 + w * (4 + 0.25)));
     CHECK(!O::conformal_density({{1, 0, 0, -1}}, w, f, nullptr, nullptr));
-    const std::array<double, 4> points[] = {
-        {{1.1, 0.05, -0.02, 0.95}}, {{0.8, 0.1, 0.0, 1.3}}, {{3.0, 2.5, 0.1, 0.2}}};
-    for(const auto& j : points) {
-      Eigen::Vector4d gj = Eigen::Vector4d::Zero();
-      Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
-      REQUIRE(O::conformal_density(j, w, f, &gj, &H));
-      const double h = 1e-6;
-      Eigen::Matrix4d H_fd;
-      for(int i = 0; i < 4; ++i) {
-        std::array<double, 4> jp = j, jm = j;
-        jp[std::size_t(i)] += h;
-        jm[std::size_t(i)] -= h;
-        double fp = 0, fm = 0;
-        Eigen::Vector4d gp = Eigen::Vector4d::Zero(), gm = Eigen::Vector4d::Zero();
-        REQUIRE(O::conformal_density(jp, w, fp, &gp, nullptr));
-        REQUIRE(O::conformal_density(jm, w, fm, &gm, nullptr));
-        CHECK((fp - fm) / (2 * h) == Approx(gj[i]).epsilon(1e-6).margin(1e-7));
-        H_fd.col(i) = (gp - gm) / (2 * h);
-      }
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> exact(0.5 * (H_fd + H_fd.transpose()));
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> projected(H);
-      CHECK(projected.eigenvalues().minCoeff() >= -1e-9);
-      if(exact.eigenvalues().minCoeff() > 1e-6) {
-        INFO("w = " << w << ", J = " << j[0] << " " << j[1] << " " << j[2] << " " << j[3]);
-        CHECK((H - H_fd).norm() <= 1e-5 * H.norm());
-      }
-    }
+    check_density_derivatives(
+        [w](const std::array<double, 4>& j, double& v, Eigen::Vector4d* g, Eigen::Matrix4d* H) {
+          return O::conformal_density(j, w, v, g, H);
+        });
   }
 }
 

@@ -369,6 +369,38 @@ struct Embedding
                  w[2] * uv[std::size_t(f)][2][1]}};
   }
 
+  // the signed uv area of face f, zero when its corners are exactly collinear
+  double signed_area(std::size_t f) const {
+    const auto& t = uv[f];
+    if(CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1])) ==
+       CGAL::COLLINEAR)
+      return 0.;
+    return 0.5 *
+           ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) - (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
+  }
+
+  // the flipped, collapsed and usable faces and the smallest area ratio, from `area`: a face
+  // whose area is below `collapsed_relative_area` of the mean is collapsed (a flipped one too:
+  // rounding), a face of positive area usable
+  void classify_faces(double collapsed_relative_area) {
+    double total_area = 0;
+    for(double a : area)
+      total_area += std::abs(a);
+    const double mean_area = total_area / double(area.size());
+    usable.assign(area.size(), 0);
+    flipped = collapsed = 0;
+    min_area_ratio = std::numeric_limits<double>::infinity();
+    for(std::size_t f = 0; f < area.size(); ++f) {
+      const double ratio = std::abs(area[f]) / mean_area;
+      min_area_ratio = (std::min)(min_area_ratio, ratio);
+      if(ratio < collapsed_relative_area)
+        ++collapsed;
+      else if(area[f] < 0)
+        ++flipped;
+      usable[f] = area[f] > 0;
+    }
+  }
+
   void build_grid() {
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
     for(const auto& t : uv)
@@ -627,11 +659,7 @@ void read_embedding(const Plain_mesh& m,
           e.uv[f][std::size_t(k)] = {{p.x(), p.y()}};
     }
     const auto& t = e.uv[f];
-    const CGAL::Orientation o =
-        CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
-    const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
-                            (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
-    e.area[f] = o == CGAL::COLLINEAR ? 0. : a;
+    e.area[f] = e.signed_area(f);
     total_area += std::abs(e.area[f]);
     for(int k = 0; k < 3; ++k)
       for(std::size_t i = 0; i < cones.size(); ++i)
@@ -648,18 +676,7 @@ void read_embedding(const Plain_mesh& m,
             r.cone_positions[i].push_back(p);
         }
   }
-  const double mean_area = total_area / double(nf);
-  e.min_area_ratio = std::numeric_limits<double>::infinity();
-  for(std::size_t f = 0; f < nf; ++f) {
-    // a flipped triangle below the collapse threshold is a collapsed one (rounding)
-    const double ratio = std::abs(e.area[f]) / mean_area;
-    e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
-    if(ratio < options.collapsed_relative_area)
-      ++e.collapsed;
-    else if(e.area[f] < 0)
-      ++e.flipped;
-    e.usable[f] = e.area[f] > 0;
-  }
+  e.classify_faces(options.collapsed_relative_area);
   // distortion: a face's share of the embedding's area over its share of the surface's
   r.min_distortion = std::numeric_limits<double>::infinity();
   for(std::size_t f = 0; f < nf; ++f)
@@ -1057,35 +1074,16 @@ inline void apply_variables(const Seamless_mesh& sm,
                             const Eigen::VectorXd& x,
                             const Orbifold_initialization_options& options,
                             Embedding& e) {
-  const std::size_t nf = sm.corners.size();
-  double total_area = 0;
-  for(std::size_t f = 0; f < nf; ++f) {
+  for(std::size_t f = 0; f < sm.corners.size(); ++f) {
     for(int k = 0; k < 3; ++k) {
       const Seam_corner& c = sm.corners[f][std::size_t(k)];
       e.uv[f][std::size_t(k)] = c.variable < 0
                                     ? std::array<double, 2>{{c.motion.tx, c.motion.ty}}
                                     : c.motion.apply(x[2 * c.variable], x[2 * c.variable + 1]);
     }
-    const auto& t = e.uv[f];
-    const CGAL::Orientation o =
-        CGAL::orientation(P2(t[0][0], t[0][1]), P2(t[1][0], t[1][1]), P2(t[2][0], t[2][1]));
-    const double a = 0.5 * ((t[1][0] - t[0][0]) * (t[2][1] - t[0][1]) -
-                            (t[1][1] - t[0][1]) * (t[2][0] - t[0][0]));
-    e.area[f] = o == CGAL::COLLINEAR ? 0. : (o == CGAL::POSITIVE ? std::abs(a) : -std::abs(a));
-    total_area += std::abs(e.area[f]);
+    e.area[f] = e.signed_area(f);
   }
-  const double mean_area = total_area / double(nf);
-  e.flipped = e.collapsed = 0;
-  e.min_area_ratio = std::numeric_limits<double>::infinity();
-  for(std::size_t f = 0; f < nf; ++f) {
-    const double ratio = std::abs(e.area[f]) / mean_area;
-    e.min_area_ratio = (std::min)(e.min_area_ratio, ratio);
-    if(ratio < options.collapsed_relative_area)
-      ++e.collapsed;
-    else if(e.area[f] < 0)
-      ++e.flipped;
-    e.usable[f] = e.area[f] > 0;
-  }
+  e.classify_faces(options.collapsed_relative_area);
   e.build_grid();
 }
 
@@ -1223,14 +1221,14 @@ inline std::string minimize_distortion(const Plain_mesh (&pm)[2],
       links.push_back(l);
       pairs.emplace_back(int((*lm[0])[i]), int((*lm[1])[i]));
     }
-  Seamless_distortion_minimizer minimizer({&sm[0], &sm[1]}, links, std::size_t(first));
   for(int s = 0; s < 2; ++s)
-    tutte_energy[std::size_t(s)] = minimizer.mesh_energy(std::size_t(s), x);
+    tutte_energy[std::size_t(s)] = Seamless_distortion_minimizer::energy(sm[s], x, -1.);
   final_energy = tutte_energy;
   if(!options.minimize_distortion)
     return std::string();
   if(!std::isfinite(tutte_energy[0]) || !std::isfinite(tutte_energy[1]))
     return "an orbifold Tutte embedding has a collapsed triangle";
+  Seamless_distortion_minimizer minimizer({&sm[0], &sm[1]}, links, std::size_t(first));
   Distortion_options o;
   o.max_iterations = options.max_distortion_iterations;
   o.max_stage_iterations = (std::max)(std::size_t(10), options.max_distortion_iterations / 5);

@@ -142,6 +142,15 @@ inline Eigen::Matrix4d psd_projection(const Eigen::Matrix4d& H) {
   return eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
 }
 
+// The derivative of the cofactor vector (J11, -J10, -J01, J00) of a 2x2 J with respect to J
+// (row-major), a constant: the Hessian of det J.
+inline Eigen::Matrix4d determinant_hessian() {
+  Eigen::Matrix4d C = Eigen::Matrix4d::Zero();
+  C(0, 3) = C(3, 0) = 1;
+  C(1, 2) = C(2, 1) = -1;
+  return C;
+}
+
 // The conformal density f(J) = |J|^2 / det + w (det + 1 / det) of a 2x2 J (row-major): its first
 // term, sigma_1 / sigma_2 + sigma_2 / sigma_1 (Hormann and Greiner's MIPS energy), is 2 exactly
 // for a similarity and measures the angle distortion alone; the second, weighted by w >= 0,
@@ -165,9 +174,7 @@ inline bool conformal_density(const std::array<double, 4>& j,
   *grad = 2 * id * J + (w * (1 - id2) - n2 * id2) * cof;
   if(hessian == nullptr)
     return true;
-  Eigen::Matrix4d C = Eigen::Matrix4d::Zero(); // d cof / d J
-  C(0, 3) = C(3, 0) = 1;
-  C(1, 2) = C(2, 1) = -1;
+  const Eigen::Matrix4d C = determinant_hessian(); // d cof / d J
   const Eigen::Matrix4d H =
       2 * id * Eigen::Matrix4d::Identity() - 2 * id2 * (J * cof.transpose() + cof * J.transpose()) +
       2 * (n2 + w) * id3 * cof * cof.transpose() + (w * (1 - id2) - n2 * id2) * C;
@@ -195,9 +202,7 @@ inline bool symmetric_dirichlet_density(const std::array<double, 4>& j,
   *grad = 2 * (1 + id2) * J - 2 * n2 * id3 * cof;
   if(hessian == nullptr)
     return true;
-  Eigen::Matrix4d C = Eigen::Matrix4d::Zero(); // d cof / d J
-  C(0, 3) = C(3, 0) = 1;
-  C(1, 2) = C(2, 1) = -1;
+  const Eigen::Matrix4d C = determinant_hessian(); // d cof / d J
   const Eigen::Matrix4d H = 2 * (1 + id2) * Eigen::Matrix4d::Identity() -
                             4 * id3 * (J * cof.transpose() + cof * J.transpose()) +
                             6 * n2 * id4 * cof * cof.transpose() - 2 * n2 * id3 * C;
@@ -230,8 +235,6 @@ public:
     build_pattern();
   }
 
-  const std::vector<Landmark_link>& links() const { return m_links; }
-
   // the distortion energy of mesh `k` at x (infinite if a triangle is flipped or collapsed)
   double mesh_energy(std::size_t k, const Eigen::VectorXd& x) const {
     return mesh_energy(k, x, m_area_weight);
@@ -239,7 +242,11 @@ public:
 
   // the same with the density of `area_weight` (negative: symmetric Dirichlet)
   double mesh_energy(std::size_t k, const Eigen::VectorXd& x, double area_weight) const {
-    const Seamless_mesh& m = *m_meshes[k];
+    return energy(*m_meshes[k], x, area_weight);
+  }
+
+  // the energy of `m` at x with the density of `area_weight` (no minimizer needed)
+  static double energy(const Seamless_mesh& m, const Eigen::VectorXd& x, double area_weight) {
     double e = 0;
     for(std::size_t f = 0; f < m.corners.size(); ++f) {
       double v = 0;
