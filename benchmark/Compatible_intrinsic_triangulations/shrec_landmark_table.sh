@@ -20,6 +20,8 @@
 #   --grace SECONDS  time left after the SIGINT before SIGKILL (default 60)
 #   --steps N        cit_map --steps (default: none, optimize until converged)
 #   --pairs "381-382 383-384"  run only these pairs
+#   --initial-map KIND  cit_map --initial-map (tutte or low-distortion; default: cit_map's)
+#   --incremental-trials on|off  cit_map --incremental-trials (default: cit_map's)
 # exit status: 0 once every pair has run (whatever the pairs' results), 1 missing binary, data
 # or /usr/bin/time (apt-get install time), 2 bad command line.
 set -u
@@ -27,7 +29,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 data=${SHREC_DATA:-$root/../shared/data/shrec}
 cit_map=${CIT_MAP:-$root/build/bin/cit_map}
 out="/tmp/shrec_landmark_table_$(date +%Y%m%d_%H%M%S)"
-threads=2 limit=600 grace=60 steps="" pairs=""
+threads=2 limit=600 grace=60 steps="" pairs="" initial_map="" incremental=""
 meshes=(381 382 383 384 385)
 
 usage() { sed -n "4,/^set -u/p" "$0" | sed "\$d; s/^# \{0,1\}//"; exit 0; }
@@ -37,11 +39,12 @@ is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
 while [ $# -gt 0 ]; do
   case $1 in
     -h|--help) usage ;;
-    --data|--cit-map|--out|--threads|--limit|--grace|--steps|--pairs)
+    --data|--cit-map|--out|--threads|--limit|--grace|--steps|--pairs|--initial-map|--incremental-trials)
       [ $# -ge 2 ] || die "$1 needs a value" 2
       case $1 in
         --data) data=$2 ;; --cit-map) cit_map=$2 ;; --out) out=$2 ;; --threads) threads=$2 ;;
         --limit) limit=$2 ;; --grace) grace=$2 ;; --steps) steps=$2 ;; --pairs) pairs=$2 ;;
+        --initial-map) initial_map=$2 ;; --incremental-trials) incremental=$2 ;;
       esac
       shift 2 ;;
     *) die "unknown argument '$1' (see --help)" 2 ;;
@@ -76,7 +79,9 @@ for p in $pairs; do
     timeout --foreground -s INT -k "$grace" "$limit" stdbuf -oL \
     "$cit_map" --mesh-a "$data/$i.off" --mesh-b "$data/$j.off" \
     --landmarks-a "$data/$i.vts" --landmarks-b "$data/$j.vts" \
-    --out "$dir" --threads "$threads" ${steps:+--steps "$steps"} >"$dir/log.txt" 2>&1
+    --out "$dir" --threads "$threads" ${steps:+--steps "$steps"} \
+    ${initial_map:+--initial-map "$initial_map"} ${incremental:+--incremental-trials "$incremental"} \
+    >"$dir/log.txt" 2>&1
   echo $? >"$dir/exit_code"
   echo "$(date +%T) $p: exit $(cat "$dir/exit_code")" >&2
 done

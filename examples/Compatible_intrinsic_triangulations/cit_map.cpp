@@ -378,8 +378,9 @@ struct Options
   enum Mode { NONE, FILES, DATA_DIR, DEMO };
   Mode mode = NONE;
   std::string mesh_a, mesh_b, map_ab, map_ba;
-  std::string landmarks_a, landmarks_b; // landmark input form (orbifold initialization)
-  std::vector<std::size_t> cones;       // --cones: positions in the landmark lists
+  std::string landmarks_a, landmarks_b;    // landmark input form (orbifold initialization)
+  std::vector<std::size_t> cones;          // --cones: positions in the landmark lists
+  bool low_distortion_initial_map = false; // --initial-map low-distortion
   std::string data_dir;
   std::vector<std::string> demos; // "genus0", "genus1"
   std::size_t demo_faces = 2000;
@@ -388,6 +389,7 @@ struct Options
   std::string checkpoint;              // --checkpoint FILE
   long checkpoint_every = 1;           // --checkpoint-every K
   double laplacian_weight = -1;        // --laplacian-weight W; negative: the library default
+  bool incremental_trials = true;      // --incremental-trials on|off
   long threads = 0;                    // --threads N; 0: all hardware threads (at most 3 used)
   std::string resume;                  // --resume FILE
   std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face
@@ -442,6 +444,11 @@ inputs (exactly one of the three forms):
                       cones, in seam order; default: all landmarks if there are 4, else chosen
                       automatically (well-spread tips, lowest error on the other landmarks;
                       if no CIT builds from their images, the next subsets are tried)
+  --initial-map KIND  with --landmarks-a/-b: tutte (default; the embeddings above) or
+                      low-distortion (both embeddings then minimize a conformal distortion with
+                      every landmark pulled onto its partner, from area-preserving to purely
+                      conformal, and the CIT is built from the first stage it builds from: all
+                      landmarks become anchors; slower, and the initial map is far more even)
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
                       plus DIR/AtoB.txt and DIR/BtoA.txt
@@ -460,6 +467,9 @@ options:
                       progress line per step goes to stderr (unless --quiet). Ctrl-C stops
                       after the current step and still writes every output (a second Ctrl-C
                       terminates at once)
+  --incremental-trials on|off  when a line-search trial's CIT cannot be built from its images,
+                      move the images inside the current CIT instead (on, the default), or
+                      count the step infeasible as the reference does (off)
   --laplacian-weight W  initial weight of the Laplacian preconditioner (default 1 on the
                       surfaces scaled to area 1; the reference implementation uses 1e9, which
                       makes the first hundred steps nearly pure Laplacian smoothing)
@@ -644,6 +654,15 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
         o.cones.push_back(std::size_t(c));
         start = comma + 1;
       }
+    } else if(arg == "--initial-map") {
+      std::string v;
+      error = value(v);
+      if(error.empty()) {
+        if(v == "tutte" || v == "low-distortion")
+          o.low_distortion_initial_map = v == "low-distortion";
+        else
+          error = "--initial-map expects tutte or low-distortion, got '" + v + "'";
+      }
     } else if(arg == "--data-dir") {
       error = value(o.data_dir);
       if(error.empty())
@@ -680,6 +699,15 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
         if(v.empty() || *end != '\0' || !std::isfinite(o.laplacian_weight) ||
            o.laplacian_weight < 0)
           error = "--laplacian-weight expects a non-negative number, got '" + v + "'";
+      }
+    } else if(arg == "--incremental-trials") {
+      std::string v;
+      error = value(v);
+      if(error.empty()) {
+        if(v == "on" || v == "off")
+          o.incremental_trials = v == "on";
+        else
+          error = "--incremental-trials expects on or off, got '" + v + "'";
       }
     } else if(arg == "--threads") {
       std::string v;
@@ -1402,6 +1430,7 @@ Run_result run_pair(const Pair_inputs& in,
     input["landmarks"] = lj;
     CIT::Orbifold_initialization_options oo;
     oo.cones = opt.cones;
+    oo.minimize_distortion = opt.low_distortion_initial_map;
     Image_map init_ab = a.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
     Image_map init_ba = b.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
     // the images and a probe CIT: if no CIT can be built from the images, they are computed
@@ -1448,6 +1477,15 @@ Run_result run_pair(const Pair_inputs& in,
     ij["unlocated_points"]["a"] = r.unlocated_points[0];
     ij["unlocated_points"]["b"] = r.unlocated_points[1];
     ij["seconds"] = r.seconds;
+    ij["initial_map"] = opt.low_distortion_initial_map ? "low_distortion" : "tutte";
+    ij["tutte_energy"]["a"] = r.tutte_energy[0];
+    ij["tutte_energy"]["b"] = r.tutte_energy[1];
+    ij["embedding_energy"]["a"] = r.embedding_energy[0];
+    ij["embedding_energy"]["b"] = r.embedding_energy[1];
+    ij["matched_landmarks"] = r.matched_landmarks;
+    ij["distortion_iterations"] = r.distortion_iterations;
+    ij["distortion_stages"] = r.distortion_stages;
+    ij["distortion_area_weight"] = r.distortion_area_weight;
     if(!r.ok) {
       timing["read"] = seconds_since(t);
       return finish(EXIT_BAD_INPUT, "input_error", "orbifold initialization: " + r.message);
@@ -1472,7 +1510,17 @@ Run_result run_pair(const Pair_inputs& in,
                 << "/" << r.reweighting_iterations[1] << "), landmark error mean "
                 << fixed(r.landmark_error_mean, 4) << " max " << fixed(r.landmark_error_max, 4)
                 << ", " << fixed(r.seconds, 2) << " s\n";
-      if(lr.cit_builds > 1) {
+      if(opt.low_distortion_initial_map) {
+        std::ostringstream w;
+        w << r.distortion_area_weight;
+        std::cout << prefix << "low-distortion initial map: " << r.matched_landmarks
+                  << " landmarks matched exactly, " << r.distortion_stages << " stage(s), "
+                  << lr.cit_builds << " CIT build(s); "
+                  << (lr.ok() ? "built from the stage with area weight " + w.str()
+                              : std::string("none built"))
+                  << ", embedding energies " << fixed(r.embedding_energy[0], 3) << "/"
+                  << fixed(r.embedding_energy[1], 3) << "\n";
+      } else if(lr.cit_builds > 1) {
         std::ostringstream target;
         target << lr.reweighting_target_area_ratio;
         std::cout << prefix
@@ -1679,6 +1727,7 @@ Run_result run_pair(const Pair_inputs& in,
     settings.checkpoint_file = opt.checkpoint;
     settings.checkpoint_interval = int(std::min<long>(opt.checkpoint_every, INT_MAX));
     settings.resume_file = opt.resume;
+    settings.incremental_trials = opt.incremental_trials;
     if(opt.energy_flips == "never")
       settings.final_energy_flip_margin = -1;
     if(opt.laplacian_weight >= 0)
@@ -1737,6 +1786,8 @@ Run_result run_pair(const Pair_inputs& in,
     o["mode_switches"] = r.mode_switches;
     o["cit_builds"] = r.cit_builds;
     o["cit_builds_failed"] = r.failed_cit_builds;
+    o["cit_trials_incremental"] = r.incremental_cit_trials;
+    o["cit_trials_partial"] = r.partial_cit_trials;
     o["history_resets"] = r.history_resets;
     o["transport_failures"] = r.transport_failures;
     o["energy_flips_from_step"] =

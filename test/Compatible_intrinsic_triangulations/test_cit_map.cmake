@@ -232,6 +232,11 @@ elseif(CASE STREQUAL "malformed_map")
   # an unknown option
   run(2 --demo --bogus)
   expect_match("${err}" "unknown argument '--bogus'" "stderr")
+  # option values that are not among the choices
+  run(2 --demo --initial-map smooth)
+  expect_match("${err}" "--initial-map expects tutte or low-distortion, got 'smooth'" "stderr")
+  run(2 --demo --incremental-trials maybe)
+  expect_match("${err}" "--incremental-trials expects on or off, got 'maybe'" "stderr")
 
 elseif(CASE STREQUAL "cit_failed")
   # B with every face reversed: the images now reverse orientation, no CIT exists (exit 1)
@@ -514,6 +519,14 @@ elseif(CASE STREQUAL "optimize")
     if(builds LESS steps OR failed_builds LESS 0 OR failed_builds GREATER builds)
       message(FATAL_ERROR "optimization: ${builds} CIT builds, ${failed_builds} failed, "
                           "${steps} steps")
+    endif()
+    json_get(incremental "${o}/report.json" optimization cit_trials_incremental)
+    json_get(partial "${o}/report.json" optimization cit_trials_partial)
+    math(EXPR accounted "${failed_builds} + ${incremental}")
+    if(incremental LESS 0 OR partial LESS 0 OR partial GREATER incremental OR
+       accounted GREATER builds)
+      message(FATAL_ERROR "optimization: ${builds} trials, ${failed_builds} failed, "
+                          "${incremental} incremental, ${partial} partial")
     endif()
     math(EXPR rows_expected "${steps} + 1")
     if(NOT n EQUAL rows_expected)

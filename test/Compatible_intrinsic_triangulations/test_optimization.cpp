@@ -283,6 +283,56 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
   REQUIRE(cit.energy() < E0);
 }
 
+TEST_CASE("incremental trials keep every accepted CIT valid", "[optimization]") {
+  // images scrambled inside their faces: the builds of many trials fail, and the images then
+  // move inside the current CIT instead (Optimization_settings::incremental_trials)
+  Pair p;
+  make_generated_pair(p, 800, 0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  auto scramble = [&](const Mesh& m, Mesh::Property_map<Mesh::Vertex_index, Loc>& img) {
+    for(auto v : vertices(m)) {
+      Loc& l = img[v];
+      if(*std::max_element(l.second.begin(), l.second.end()) >= 1)
+        continue; // vertex-to-vertex images stay
+      std::array<double, 3> w{{u(rng), u(rng), u(rng)}};
+      const double sum = w[0] + w[1] + w[2];
+      for(int k = 0; k < 3; ++k)
+        l.second[k] = 0.6 * l.second[k] + 0.4 * w[k] / sum;
+    }
+  };
+  scramble(p.a, p.a_img);
+  scramble(p.b, p.b_img);
+  Cit start(p.a, p.b);
+  REQUIRE(start.initialize(p.a_img, p.b_img) == CIT::OK);
+  CIT::Optimization_settings s;
+  s.max_steps = 15;
+  std::array<CIT::Optimization_report, 2> r;
+  std::array<double, 2> E;
+  for(int incremental = 0; incremental < 2; ++incremental) {
+    Cit cit = start;
+    s.incremental_trials = incremental != 0;
+    r[incremental] = run_optimizer(cit, s, p);
+    E[incremental] = cit.energy();
+    const CIT::Optimization_report& x = r[incremental];
+    REQUIRE(x.failed_cit_builds + x.incremental_cit_trials <= x.cit_builds);
+    REQUIRE(x.partial_cit_trials <= x.incremental_cit_trials);
+    if(!incremental)
+      REQUIRE(x.incremental_cit_trials == 0);
+    // the overlay of the last accepted CIT is built (its tiling is checked in test_overlay on
+    // CITs with moved images)
+    REQUIRE(cit.overlay_status() == CIT::OK);
+    REQUIRE(cit.overlay().data.number_of_polygons() > 0);
+  }
+  WARN("scrambled genus-0 pair: energy "
+       << start.energy() << " -> " << E[0] << " with builds only (" << r[0].failed_cit_builds
+       << " of " << r[0].cit_builds << " failed), " << E[1] << " with incremental trials ("
+       << r[1].failed_cit_builds << " of " << r[1].cit_builds << " failed, "
+       << r[1].incremental_cit_trials << " incremental, " << r[1].partial_cit_trials
+       << " partial)");
+  REQUIRE(r[1].steps > 0);
+}
+
 TEST_CASE("the overlay's edge images alone equal those of the whole overlay", "[optimization]") {
   Pair p;
   make_generated_pair(p, 800);

@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace cit_test;
 typedef std::array<double, 3> V3;
@@ -492,4 +493,127 @@ TEST_CASE("overlay of an uninitialized CIT", "[overlay]") {
   REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
   REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b) == CIT::OK);
   REQUIRE(num_faces(overlay) > num_faces(p.a));
+}
+
+TEST_CASE("images moved inside a CIT keep it valid and its overlay a tiling", "[overlay]") {
+  // relocate_images_from_points(), the incremental trials of the optimizer: every image moves
+  // inside the star of its vertex (pair flips open the star where it lies just beyond), the
+  // connectivity kept
+  const int genus = GENERATE(0, 1);
+  const double scale = GENERATE(0.02, 0.3);
+  INFO("genus " << genus << ", displacement scale " << scale);
+  Pair p;
+  make_generated_pair(p, 1500, genus);
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  std::mt19937 rng(7 + genus);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::array<std::vector<CIT::Surface_point>, 2> y;
+  int moved = 0;
+  for(int s = 0; s < 2; ++s) {
+    const int n = cit.triangulation(s).number_of_original_vertices();
+    for(int i = 0; i < n; ++i) {
+      CIT::Surface_point q = cit.core().tri[1 - s].location(cit.corresponding_vertex(s, i));
+      if(q.is_face()) {
+        // a move inside the face, toward a random point of it
+        std::array<double, 3> w{{0, 0, 0}};
+        double sum = 0;
+        for(double& c : w)
+          sum += (c = 1 + u(rng));
+        for(int k = 0; k < 3; ++k)
+          q.coordinates[k] = (1 - scale) * q.coordinates[k] + scale * w[k] / sum;
+        const int k = int(std::min_element(q.coordinates.begin(), q.coordinates.end()) -
+                          q.coordinates.begin());
+        if(q.coordinates[k] < 0.05) {
+          // onto the edge of its face, as the optimizer snaps images near an edge
+          q.coordinates[k] = 0;
+          const double rest = q.coordinates[0] + q.coordinates[1] + q.coordinates[2];
+          for(double& c : q.coordinates)
+            c /= rest;
+          const auto& tri = cit.core().tri[1 - s];
+          q = tri.reduce(tri.input(), q);
+        }
+        ++moved;
+      }
+      y[s].push_back(q);
+    }
+  }
+  const double before = cit.energy();
+  // all images moved, or a failure that leaves an object that is not compatible
+  Cit strict = cit;
+  const CIT::Error_code ec = strict.relocate_images_from_points(y);
+  REQUIRE((ec == CIT::OK || ec == CIT::ERROR_INFEASIBLE_OPERATION));
+  REQUIRE(strict.is_compatible() == (ec == CIT::OK));
+  // a partial move: the images that cannot reach their targets stay where they were
+  Cit next = cit;
+  int held = -1;
+  REQUIRE(next.relocate_images_from_points(y, &held) == CIT::OK);
+  WARN("genus " << genus << ", scale " << scale << ": " << moved
+                << " images moved: " << CIT::get_error_message(ec) << "; partially: " << held
+                << " held back, energy " << before << " -> " << next.energy());
+  REQUIRE(held >= 0);
+  REQUIRE((held == 0) == (ec == CIT::OK));
+  if(scale < 0.05)
+    REQUIRE(held * 100 <= moved); // small moves nearly all stay inside the stars
+  REQUIRE(next.is_compatible());
+  // every vertex at its new image exactly, or where it was
+  int at_old = 0;
+  for(int s = 0; s < 2; ++s)
+    for(std::size_t i = 0; i < y[s].size(); ++i) {
+      const CIT::Surface_point now =
+          next.core().tri[1 - s].location(next.corresponding_vertex(s, int(i)));
+      const CIT::Surface_point old =
+          cit.core().tri[1 - s].location(cit.corresponding_vertex(s, int(i)));
+      if(now != y[s][i]) {
+        REQUIRE(now == old);
+        ++at_old;
+      }
+    }
+  CHECK(at_old == held);
+  auto ai = p.a.add_property_map<Mesh::Vertex_index, Loc>("v:moved").first;
+  auto bi = p.b.add_property_map<Mesh::Vertex_index, Loc>("v:moved").first;
+  for(auto v : vertices(p.a))
+    ai[v] = next.current_image(0, int(v));
+  for(auto v : vertices(p.b))
+    bi[v] = next.current_image(1, int(v));
+  std::ostringstream why;
+  const bool valid = next.is_valid(ai, bi, &why);
+  INFO(why.str());
+  REQUIRE(valid);
+  REQUIRE(std::isfinite(next.energy()));
+  check_overlay(next, p.a, p.b, "moved images");
+  // the original CIT is untouched
+  CHECK(cit.energy() == before);
+
+  // the state written and read back (the optimizer's checkpoints): the same CIT exactly,
+  // which a build from its images need not give
+  std::ostringstream os;
+  next.write_state(os);
+  const std::string bytes = os.str();
+  std::array<std::vector<CIT::Surface_point>, 2> built;
+  for(int s = 0; s < 2; ++s)
+    for(std::size_t i = 0; i < y[s].size(); ++i)
+      built[s].push_back(next.built_from(s, int(i)));
+  Cit back(p.a, p.b);
+  std::istringstream is(bytes);
+  REQUIRE(back.read_state(is, built, next.initialization_options()));
+  REQUIRE(back.is_compatible());
+  CHECK(back.energy() == next.energy());
+  std::ostringstream why2;
+  const bool valid2 = back.is_valid(ai, bi, &why2);
+  INFO(why2.str());
+  REQUIRE(valid2);
+  REQUIRE(back.overlay_status() == CIT::OK);
+  CHECK(back.overlay().data.number_of_polygons() == next.overlay().data.number_of_polygons());
+  // truncated data are refused
+  std::istringstream cut(bytes.substr(0, bytes.size() / 2));
+  Cit refused(p.a, p.b);
+  REQUIRE_FALSE(refused.read_state(cut, built, next.initialization_options()));
+  REQUIRE_FALSE(refused.is_compatible());
+  // an out-of-range index is refused (the first block: the halfedges' next indices)
+  std::string damaged = bytes;
+  const int huge = 1 << 30;
+  std::memcpy(&damaged[sizeof(std::uint64_t)], &huge, sizeof huge);
+  std::istringstream bad(damaged);
+  REQUIRE_FALSE(refused.read_state(bad, built, next.initialization_options()));
 }

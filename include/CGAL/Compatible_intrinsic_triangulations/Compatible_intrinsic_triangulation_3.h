@@ -205,25 +205,8 @@ public:
     }
     m_options = options;
     m_built_from = images;
-    m_sp = m_fresh;
-    repoint();
+    reset_core(options);
     internal::Cit_core<typename Traits::Layout_kernel>& c = m_core;
-    const std::array<internal::Signpost_core<typename Traits::Layout_kernel>*, 2> p = c.tri.p;
-    c = internal::Cit_core<typename Traits::Layout_kernel>();
-    c.tri.p = p;
-    c.flip_eps = options.flip_min_relative_area;
-    c.snap_threshold = options.snap_threshold;
-    c.straight_angle_tolerance = options.straight_angle_tolerance;
-    for(int s = 0; s < 2; ++s) {
-      c.n[s] = m_sp[s].number_of_original_vertices();
-      c.id[s].assign(c.n[s], -1);
-      for(int v = 0; v < c.n[s]; ++v)
-        c.id[s][v] = c.plain_id(s, v);
-      c.anchor[s].assign(c.n[s], 0);
-      c.moved[s].assign(c.n[s], 0);
-      c.area_scale[s] = 1 / std::sqrt(m_sp[s].total_area());
-      m_sp[s].tolerances().flip_min_relative_area = options.flip_min_relative_area;
-    }
     // the images of each model's vertices inserted into the other, and that other model's
     // Delaunay flips: the two directions touch disjoint data, so that they may run at once
     std::array<Error_code, 2> side_error{{OK, OK}};
@@ -324,6 +307,86 @@ public:
     m_message.clear();
     c.stats.seconds_total = c.seconds_since(t_start);
     return OK;
+  }
+#endif
+
+#ifndef DOXYGEN_RUNNING
+  /// moves the vertex images inside the current CIT instead of building a new one (the
+  /// incremental trials of the optimizer): every vertex whose image changed is relocated within
+  /// its star on the other side, the connectivity kept, then corresponding edges are flipped
+  /// while that raises the smallest angle (and lowers the energy, as `initialize()` does with
+  /// `Initialization_options::energy_flip_margin`). Returns `OK`, or
+  /// `ERROR_INFEASIBLE_OPERATION` if an image leaves the star of its vertex (or a merged
+  /// vertex would move): the CIT is then no longer compatible. With `held` not null, the
+  /// images that cannot reach their targets stay where they are instead (a partial move; their
+  /// number goes to `*held`) and only a merged vertex that would move makes it fail.
+  /// \pre `is_compatible()`
+  Error_code relocate_images_from_points(const std::array<std::vector<Surface_point>, 2>& images,
+                                         int* held = nullptr) {
+    invalidate_overlay();
+    if(!m_core.valid) {
+      m_message = "no compatible triangulation to move the images in";
+      return ERROR_NOT_COMPATIBLE;
+    }
+    int relocations = 0;
+    std::vector<std::pair<int, int>> held_back;
+    if(!m_core.relocate_images(images, relocations, held ? &held_back : nullptr)) {
+      m_core.valid = false;
+      m_message = "an image cannot move inside the star of its vertex";
+      return ERROR_INFEASIBLE_OPERATION;
+    }
+    if(m_options.energy_flip_margin >= 0)
+      m_core.flip_to_lower_energy(m_options.energy_flip_margin);
+    m_core.normalize_orientations();
+    // the images the CIT now has: those held back kept their old ones
+    m_built_from = images;
+    for(const auto& si : held_back)
+      m_built_from[si.first][si.second] =
+          m_core.tri[1 - si.first].location(corresponding_vertex(si.first, si.second));
+    if(held)
+      *held = int(held_back.size());
+    m_message.clear();
+    return OK;
+  }
+#endif
+
+#ifndef DOXYGEN_RUNNING
+  /// gives the current CIT energy-lowering pair flips of relative `margin` in place (what a
+  /// build with `Initialization_options::energy_flip_margin` does after its max-min-angle
+  /// flips), for a CIT that a build from its images need not give back; later builds use
+  /// the margin too. \pre `is_compatible()`
+  void flip_to_lower_energy_in_place(double margin) {
+    invalidate_overlay();
+    m_options.energy_flip_margin = margin;
+    m_core.flip_to_lower_energy(margin);
+    m_core.normalize_orientations();
+  }
+
+  /// writes the built CIT exactly (the optimizer's checkpoints); see `read_state()`
+  void write_state(std::ostream& os) const { m_core.write_state(os); }
+  /// restores a CIT written by `write_state()` for the same meshes, with the images and the
+  /// options it was built from; false (not compatible, `message()` says why) if the data are
+  /// truncated or inconsistent
+  bool read_state(std::istream& is,
+                  const std::array<std::vector<Surface_point>, 2>& built_from,
+                  const Initialization_options& options) {
+    invalidate_overlay();
+    if(error_code() != OK) {
+      m_message = get_error_message(error_code());
+      return false;
+    }
+    m_options = options;
+    m_built_from = built_from;
+    reset_core(options);
+    if(!m_core.read_state(is)) {
+      m_sp = m_fresh;
+      repoint();
+      m_core.valid = false;
+      m_message = "the saved triangulations are truncated or inconsistent";
+      return false;
+    }
+    m_message.clear();
+    return true;
   }
 #endif
 
@@ -609,6 +672,29 @@ public:
 
 private:
   void repoint() { m_core.tri.p = {{&m_sp[0].core(), &m_sp[1].core()}}; }
+  // the triangulations back to the input meshes and an empty correspondence with the
+  // tolerances of `options`
+  void reset_core(const Initialization_options& options) {
+    m_sp = m_fresh;
+    repoint();
+    internal::Cit_core<typename Traits::Layout_kernel>& c = m_core;
+    const std::array<internal::Signpost_core<typename Traits::Layout_kernel>*, 2> p = c.tri.p;
+    c = internal::Cit_core<typename Traits::Layout_kernel>();
+    c.tri.p = p;
+    c.flip_eps = options.flip_min_relative_area;
+    c.snap_threshold = options.snap_threshold;
+    c.straight_angle_tolerance = options.straight_angle_tolerance;
+    for(int s = 0; s < 2; ++s) {
+      c.n[s] = m_sp[s].number_of_original_vertices();
+      c.id[s].assign(c.n[s], -1);
+      for(int v = 0; v < c.n[s]; ++v)
+        c.id[s][v] = c.plain_id(s, v);
+      c.anchor[s].assign(c.n[s], 0);
+      c.moved[s].assign(c.n[s], 0);
+      c.area_scale[s] = 1 / std::sqrt(m_sp[s].total_area());
+      m_sp[s].tolerances().flip_min_relative_area = options.flip_min_relative_area;
+    }
+  }
 
   std::shared_ptr<const Overlay_cache> build_overlay(bool edge_images_only) const {
     auto o = std::make_shared<Overlay_cache>();

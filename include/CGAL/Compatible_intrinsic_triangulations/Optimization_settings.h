@@ -82,6 +82,13 @@ struct Optimization_settings
   bool temporal_smoothing = true;
   /// the number of previous steps in the temporal smoothing
   int history_size = 5;
+  /// when the CIT of a line-search trial cannot be built from its images, move the images
+  /// inside the current CIT instead (every image relocated within the star of its vertex, the
+  /// connectivity kept, then max-min-angle flips; see the manual): the trial is feasible if
+  /// every triangle stays positively oriented on both surfaces. Small steps are then always
+  /// feasible, so that the line search does not die where the construction from scratch
+  /// fails for every step size. false: trials are built from scratch only (the reference)
+  bool incremental_trials = true;
   /// the largest number of CITs built in one line search before it gives up
   int max_line_search_trials = 200;
   /// the number of threads: the per-face derivatives, the overlay and the two sides of the
@@ -126,6 +133,12 @@ struct Optimization_report
   int cit_builds = 0;             ///< CITs built in total
   /// of `cit_builds`: the trials whose CIT could not be built (infeasible steps)
   int failed_cit_builds = 0;
+  /// of `cit_builds`: trials whose CIT could not be built from their images but for which the
+  /// images moved inside the current CIT (`Optimization_settings::incremental_trials`)
+  int incremental_cit_trials = 0;
+  /// of `incremental_cit_trials`: trials in which some images could not reach their targets
+  /// and stayed behind (partial steps, taken only while the step is shortened)
+  int partial_cit_trials = 0;
   double seconds = 0;     ///< total time
   int history_resets = 0; ///< times the temporal-smoothing history was cleared
   /// frame transports (of the preconditioner along the input edges' images, or of the history

@@ -203,6 +203,9 @@ public:
   /// this as reflex (see is_reflex)
   double straight_angle_tolerance = 1e-9;
   double snap_threshold = 0.005;
+  /// a relocated vertex's spokes must trace to a face-point endpoint within this fraction of
+  /// their length (relocate_images)
+  double relocation_trace_tolerance = 1e-9;
   bool valid = false;
 
   // ------------------------------------------------------------------ ids
@@ -1640,6 +1643,209 @@ public:
                                           B.length(B.prev(hB)), B.length(B.next(gB)));
       return after < before * (1 - margin);
     });
+  }
+
+  // ------------------------------------------------------------------ incremental moves
+  /// moves the images of the input vertices inside the current compatible triangulation
+  /// instead of building a new one: every inserted vertex whose image in `images` differs from
+  /// its location is relocated within its star (the connectivity is kept, every triangle of
+  /// the star must stay positively oriented), then corresponding edges are flipped while that
+  /// raises the smallest angle. Vertices that cannot move yet (their image outside the star
+  /// while a neighbour still has to move) are retried after the others. Returns false if a
+  /// merged vertex would move or an image stays outside its vertex's star; the object is then
+  /// partly moved and must be discarded. With `held` not null, the vertices that cannot reach
+  /// their images stay where they are instead (a partial move; they are listed in `*held` as
+  /// (side of the image, input vertex)).
+  /// `relocations` receives the vertices moved.
+  bool relocate_images(const std::array<std::vector<Surface_point>, 2>& images,
+                       int& relocations,
+                       std::vector<std::pair<int, int>>* held = nullptr) {
+    relocations = 0;
+    if(held)
+      held->clear();
+    std::vector<std::pair<int, int>> pending; // (side of the image, input vertex)
+    for(int from = 0; from < 2; ++from) {
+      const int to = 1 - from;
+      for(int i = 0; i < n[from]; ++i) {
+        const Surface_point& target = images[from][i];
+        auto it = vertex_of[to].find(plain_id(from, i));
+        if(it == vertex_of[to].end()) {
+          // merged with a vertex of the other model (original vertex i of `from` has the
+          // merged id): it sits on that input vertex and stays
+          auto m = vertex_of[to].find(id[from][i]);
+          if(m == vertex_of[to].end() || !(tri[to].location(m->second) == target))
+            return false;
+          continue;
+        }
+        if(!(tri[to].location(it->second) == target))
+          pending.push_back({from, i});
+      }
+    }
+    while(!pending.empty()) {
+      std::vector<std::pair<int, int>> later;
+      for(const auto& fi : pending) {
+        const int from = fi.first, to = 1 - from;
+        const int v = vertex_of[to].at(plain_id(from, fi.second));
+        const Surface_point& target = images[from][fi.second];
+        if(target.is_vertex()) { // an image on an input vertex would merge two vertices: it
+          later.push_back(fi);   // never moves (held, or the move fails)
+          continue;
+        }
+        bool done = false;
+        // an image just outside the star: the pair flip of the link edge it lies beyond
+        // takes the face it is in into the star (at most a few times per vertex)
+        for(int attempt = 0; attempt < 4 && !done; ++attempt) {
+          const Surface_point p = tri[to].equivalent_point_on_intrinsic(target);
+          if(relocate_checked(to, v, p, target))
+            done = true;
+          else if(!open_star_towards(to, v, p))
+            break;
+        }
+        if(done) {
+          moved[from][fi.second] = 0; // at its image again
+          ++relocations;
+        } else
+          later.push_back(fi);
+      }
+      if(later.size() == pending.size()) {
+        if(!held)
+          return false;
+        *held = std::move(later);
+        break;
+      }
+      pending.swap(later);
+    }
+    flip_to_maximize_min_angle();
+    return true;
+  }
+
+  /// relocates inserted vertex v of `side` to intrinsic point p, located exactly at input
+  /// point `target`, if the star stays positively oriented and every spoke still traces over
+  /// the input mesh to its endpoint (as the overlay needs); otherwise leaves everything as it
+  /// was and returns false
+  bool relocate_checked(int side, int v, const Surface_point& p, const Surface_point& target) {
+    Tri& S = tri[side];
+    const Triangulation& t = T(side);
+    if(S.relocate(v, p, true, &target) != OK)
+      return false;
+    // the state relocate() changes: spoke lengths, the signposts at both ends of every
+    // spoke, v's location
+    struct Saved
+    {
+      int h;
+      double length, out, in;
+    };
+    std::vector<Saved> saved;
+    const int h0 = t.vertex_halfedge[v];
+    int h = h0;
+    do {
+      saved.push_back({h, t.length(h), t.signpost[h], t.signpost[h ^ 1]});
+      h = t.ccw(h);
+    } while(h != h0);
+    const Surface_point old_location = S.location(v);
+    S.relocate(v, p, false, &target);
+    bool traced = true;
+    std::vector<Surface_point> path;
+    for(const Saved& x : saved) {
+      for(int g : {x.h, x.h ^ 1}) {
+        const double err = S.trace_halfedge(g, path, true);
+        const Surface_point& dst = S.location(t.target(g));
+        if(dst.is_face() ? !(err <= relocation_trace_tolerance * t.length(g))
+                         : path.size() < 2 || path.back() != dst)
+        {
+          traced = false;
+          break;
+        }
+      }
+      if(!traced)
+        break;
+    }
+    if(traced)
+      return true;
+    S.restore_star(v, old_location, [&](auto&& set) {
+      for(const Saved& x : saved)
+        set(x.h, x.length, x.out, x.in);
+    });
+    return false;
+  }
+
+  /// flips, on both sides, the link edge of vertex v of `side` beyond which the intrinsic
+  /// point p lies, so that the face containing p joins the star of v; false if p is not in a
+  /// face next to the star or the pair is not flippable
+  bool open_star_towards(int side, int v, const Surface_point& p) {
+    const Triangulation& t = T(side);
+    const Surface_point q = Tri::reduce(t, p);
+    if(q.is_vertex())
+      return false;
+    const int f0 = q.is_face() ? q.element : t.face(2 * q.element);
+    const int f1 = q.is_face() ? q.element : t.face(2 * q.element + 1);
+    const int h0 = t.vertex_halfedge[v];
+    int h = h0;
+    do {
+      const int link = t.next(h); // opposite v in face(h)
+      const int far = t.face(link ^ 1);
+      if(far == f0 || far == f1) {
+        const int e = link >> 1, g = partner_edge(side, e);
+        if(g == null_index || !flippable(side, e) || !flippable(1 - side, g))
+          return false;
+        do_flip(side, e);
+        do_flip(1 - side, g);
+        return true;
+      }
+      h = t.ccw(h);
+    } while(h != h0);
+    return false;
+  }
+
+  // ------------------------------------------------------------------ state I/O
+  /// writes a built CIT (both triangulations, the vertex ids, anchors and moved flags) so that
+  /// `read_state()` restores it exactly: the checkpoints of CITs whose images were moved
+  /// inside them (relocate_images), which a build from the images need not reproduce
+  void write_state(std::ostream& os) const {
+    for(int s = 0; s < 2; ++s)
+      tri[s].write_state(os);
+    for(int s = 0; s < 2; ++s) {
+      Tri::write_block(os, id[s]);
+      Tri::write_block(os, anchor[s]);
+      Tri::write_block(os, moved[s]);
+    }
+  }
+  /// reads what `write_state()` wrote for the same meshes, after `n`, the tolerances and
+  /// `area_scale` are set; false if the data are truncated or inconsistent (then the object
+  /// must not be used)
+  bool read_state(std::istream& is) {
+    valid = false;
+    for(int s = 0; s < 2; ++s)
+      if(!tri[s].read_state(is))
+        return false;
+    for(int s = 0; s < 2; ++s) {
+      if(!Tri::read_block(is, id[s]) || !Tri::read_block(is, anchor[s]) ||
+         !Tri::read_block(is, moved[s]))
+        return false;
+      if(int(id[s].size()) != T(s).vertices_capacity() || int(anchor[s].size()) != n[s] ||
+         int(moved[s].size()) != n[s])
+        return false;
+      const Vertex_id top = merged_id(n[0] - 1, n[1] - 1);
+      for(int v = 0; v < T(s).vertices_capacity(); ++v)
+        if(T(s).vertex_alive(v) && (id[s][v] < 0 || id[s][v] > top))
+          return false;
+    }
+    rebuild_maps();
+    // every vertex, edge and face with its partner
+    if(T(0).number_of_vertices() != T(1).number_of_vertices() ||
+       T(0).number_of_edges() != T(1).number_of_edges())
+      return false;
+    for(int v = 0; v < T(0).vertices_capacity(); ++v)
+      if(T(0).vertex_alive(v) && !vertex_of[1].count(id[0][v]))
+        return false;
+    for(int e = 0; e < T(0).edges_capacity(); ++e)
+      if(T(0).edge_alive(e) && partner_edge(0, e) == null_index)
+        return false;
+    for(int f = 0; f < T(0).faces_capacity(); ++f)
+      if(T(0).face_alive(f) && !is_face_compatible(0, f))
+        return false;
+    valid = true;
+    return true;
   }
 
   // ------------------------------------------------------------------ orientation

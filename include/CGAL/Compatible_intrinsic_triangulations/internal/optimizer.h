@@ -130,10 +130,14 @@ public:
       const double E0 = m_cit.energy();
       m_builds = 0;
       m_failed_builds = 0;
+      m_incremental_trials = 0;
+      m_partial_trials = 0;
       double step_size = 0;
       const bool accepted = step(first_order, wL, step_size);
       report.cit_builds += m_builds;
       report.failed_cit_builds += m_failed_builds;
+      report.incremental_cit_trials += m_incremental_trials;
+      report.partial_cit_trials += m_partial_trials;
       if(accepted) {
         ++report.steps;
         Optimization_step r;
@@ -229,8 +233,16 @@ private:
     o.threads = std::min(2, std::max(1, m_set.threads));
     const Images x = images(m_cit);
     Cit rebuilt(m_cit);
-    if(rebuilt.initialize_from_points(x, o) != OK || !(rebuilt.energy() <= m_cit.energy()))
-      return false;
+    if(rebuilt.initialize_from_points(x, o) != OK || !(rebuilt.energy() <= m_cit.energy())) {
+      if(!m_set.incremental_trials)
+        return false;
+      // the images moved inside the CIT (incremental trials): a build from them can fail, or
+      // give another connectivity; the same flips in place then
+      rebuilt = m_cit;
+      rebuilt.flip_to_lower_energy_in_place(o.energy_flip_margin);
+      if(!(rebuilt.energy() <= m_cit.energy()))
+        return false;
+    }
     report.energy_flips_from_step = report.steps;
     report.energy_before_energy_flips = m_cit.energy();
     m_cit = std::move(rebuilt);
@@ -280,7 +292,7 @@ private:
         return false;
       }
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 6\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
+      os << "cit-optimizer-checkpoint 7\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
          << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
@@ -299,7 +311,8 @@ private:
       write_hex(os, m_smax);
       os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
          << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << ' '
-         << m_transport_failures << ' ' << report.failed_cit_builds << '\n';
+         << m_transport_failures << ' ' << report.failed_cit_builds << ' '
+         << report.incremental_cit_trials << ' ' << report.partial_cit_trials << '\n';
       // the fill-reducing ordering of the factorizations (with the flops it gave), so that the
       // resumed run factorizes alike
       const std::vector<int>& ordering = m_cholesky.ordering();
@@ -342,7 +355,11 @@ private:
         write_raw(os, H.valuePtr(), std::size_t(H.nonZeros()));
         os << '\n';
       }
-      os << "end\n";
+      // the CIT itself (binary): with incremental trials, a build from the images need not
+      // give it back
+      os << "cit\n";
+      m_cit.write_state(os);
+      os << "\nend\n";
       if(!os) {
         error = "cannot write the checkpoint " + tmp;
         return false;
@@ -372,9 +389,10 @@ private:
     int version = 0;
     // version 3 adds the transport failures to the state line, version 4 the ordering line,
     // version 5 the energy flip margin to the options and the energy_flips line, version 6 the
-    // straight-angle tolerance to the options and the failed builds to the state line
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 6)
-      return bad("not an optimizer checkpoint (versions 2 to 6)");
+    // straight-angle tolerance to the options and the failed builds to the state line, version
+    // 7 the incremental and partial trials to the state line and the CIT itself (binary)
+    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 7)
+      return bad("not an optimizer checkpoint (versions 2 to 7)");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -404,7 +422,8 @@ private:
        !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
          report.cit_builds >> m_history_resets) ||
        (version >= 3 && !(is >> m_transport_failures)) ||
-       (version >= 6 && !(is >> report.failed_cit_builds)))
+       (version >= 6 && !(is >> report.failed_cit_builds)) ||
+       (version >= 7 && !(is >> report.incremental_cit_trials >> report.partial_cit_trials)))
       return bad("bad state line");
     st.first_order = first_order != 0;
     std::vector<int> ordering;
@@ -483,9 +502,19 @@ private:
           return bad("inconsistent history entry");
       h.hessian = Eigen::Map<const Sparse>(N, N, nnz, outer.data(), inner.data(), values.data());
     }
+    if(version >= 7) {
+      if(!(is >> tag) || tag != "cit" || is.get() != '\n')
+        return bad("no saved CIT");
+      if(!m_cit.read_state(is, images, o))
+        return bad("the saved CIT is damaged: " + m_cit.message());
+      for(int side = 0; side < 2; ++side)
+        for(int i = 0; i < m_n[side]; ++i)
+          if(m_cit.corresponding_vertex(side, i) < 0)
+            return bad("the saved CIT is damaged: an input vertex has no partner");
+    }
     if(!(is >> tag) || tag != "end")
       return bad("truncated checkpoint");
-    if(m_cit.initialize_from_points(images, o) != OK)
+    if(version < 7 && m_cit.initialize_from_points(images, o) != OK)
       return bad("the saved images do not give a CIT: " + m_cit.message());
     if(m_cit.energy() != report.rows.back().energy)
       return bad("the rebuilt CIT has energy " + std::to_string(m_cit.energy()) +
@@ -792,7 +821,9 @@ private:
     double best_s = 0, best_E = std::numeric_limits<double>::infinity();
     double smax = 0;
     int builds = 0;
-    int failed_builds = 0;                                     // of builds: no CIT
+    int failed_builds = 0; // of builds: no CIT
+    int incremental = 0;   // of builds: not built, but the images moved in the current CIT
+    int partial = 0;       // of incremental: some images held back
     double s = 0, E = std::numeric_limits<double>::infinity(); // result
     Eigen::VectorXd d;
     double slope = 0;
@@ -804,8 +835,11 @@ private:
     bool one_slot = false;
   };
 
-  // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible)
-  double trial(Search& w, const Images& x, double s) const {
+  // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible). If
+  // no CIT builds from those images, they move inside the current CIT instead
+  // (incremental_trials); with `allow_partial`, images that cannot reach their targets there
+  // stay behind (a partial step, still feasible)
+  double trial(Search& w, const Images& x, double s, bool allow_partial = false) const {
     // a slot for the build, and a second one if free (the build then processes the two models
     // at once where it can: the result is the same)
     const Slot_holder slot(w.slots, !w.one_slot);
@@ -815,11 +849,21 @@ private:
     ++w.builds;
     Initialization_options options = m_cit.initialization_options();
     options.threads = slot.has_second() ? 2 : 1;
-    if(w.trial->initialize_from_points(y, options) != OK) {
-      ++w.failed_builds;
-      return std::numeric_limits<double>::infinity();
+    if(w.trial->initialize_from_points(y, options) == OK)
+      return w.trial->energy();
+    if(m_set.incremental_trials) {
+      // the images moved inside the current CIT, its connectivity kept
+      *w.trial = m_cit;
+      int held = 0;
+      if(w.trial->relocate_images_from_points(y, &held) == OK && (held == 0 || allow_partial)) {
+        ++w.incremental;
+        if(held > 0)
+          ++w.partial;
+        return w.trial->energy();
+      }
     }
-    return w.trial->energy();
+    ++w.failed_builds;
+    return std::numeric_limits<double>::infinity();
   }
   // the Armijo condition for energy E at step s along w.d from energy E0 (false if infeasible)
   bool armijo(const Search& w, double E0, double s, double E) const {
@@ -870,7 +914,7 @@ private:
         s /= factor;
         if(s * dnorm < 1e-30)
           return;
-        E = trial(w, x, s);
+        E = trial(w, x, s, true);
       }
       if(!std::isfinite(E))
         return;
@@ -918,7 +962,7 @@ private:
       s = next;
       if(s * dnorm < 1e-30)
         return;
-      E = trial(w, x, s);
+      E = trial(w, x, s, true);
       if(std::isfinite(E))
         keep(w);
     }
@@ -1287,6 +1331,8 @@ private:
     for(std::size_t q = 0; q < ls.size(); ++q) {
       m_builds += searches[q].builds;
       m_failed_builds += searches[q].failed_builds;
+      m_incremental_trials += searches[q].incremental;
+      m_partial_trials += searches[q].partial;
       if(searches[q].ok && (best < 0 || searches[q].E < searches[best].E))
         best = int(q);
     }
@@ -1331,7 +1377,9 @@ private:
   std::vector<std::unique_ptr<Cit>> m_spare_cits; // for the trials of the next step
   double m_smax = -1;
   int m_builds = 0;
-  int m_failed_builds = 0; // of m_builds: trials whose CIT could not be built
+  int m_failed_builds = 0;      // of m_builds: trials whose CIT could not be built
+  int m_incremental_trials = 0; // of m_builds: images moved in the current CIT instead
+  int m_partial_trials = 0;     // of those: some images held back
   int m_transport_failures = 0;
   int m_history_resets = 0;
   std::deque<History_entry> m_history; // newest first, in the frames of the current CIT

@@ -24,7 +24,9 @@
 
 #include <CGAL/enum.h>
 
+#include <cstdint>
 #include <deque>
+#include <istream>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -1035,9 +1037,14 @@ public:
   }
 
   // ================================================================ relocation
-  /// moves inserted vertex v to the intrinsic point p (in a face incident to v, or on an edge
-  /// incident to v)
   Error_code relocate(int v, const Surface_point& p_int, bool check_only) {
+    return relocate(v, p_int, check_only, nullptr);
+  }
+  /// moves inserted vertex v to the intrinsic point p (in a face incident to v, or on an edge
+  /// incident to v); with `input_target`, the same point on the input mesh, the vertex is
+  /// located there exactly (instead of where tracing from a neighbour ends)
+  Error_code
+  relocate(int v, const Surface_point& p_int, bool check_only, const Surface_point* input_target) {
     if(is_original(v))
       return ERROR_NOT_INSERTED_VERTEX;
     const Surface_point p = reduce(m_tri, p_int);
@@ -1091,8 +1098,20 @@ public:
       return OK;
     for(int k = 0; k < m; ++k)
       m_tri.edge_length[spokes[k] >> 1] = spoke_length[k];
-    resolve_vertex(v, nullptr);
+    resolve_vertex(v, input_target);
     return OK;
+  }
+
+  /// undoes a relocation of inserted vertex v: `for_each_spoke(set)` calls
+  /// set(spoke halfedge, length, signpost of the spoke, signpost of its twin) for every spoke
+  template <class ForEachSpoke>
+  void restore_star(int v, const Surface_point& location, const ForEachSpoke& for_each_spoke) {
+    for_each_spoke([&](int h, double length, double out, double in) {
+      m_tri.edge_length[h >> 1] = length;
+      m_tri.signpost[h] = out;
+      m_tri.signpost[h ^ 1] = in;
+    });
+    set_location(v, location);
   }
 
   // ================================================================ resolving a vertex
@@ -1477,6 +1496,111 @@ public:
     angle = std::atan2(cross(side, w), dot(side, w));
     const double ca = T.corner_angle(T.face_halfedges(p.element)[corner]);
     angle = std::clamp(angle, 0.0, ca);
+  }
+
+  // ================================================================ state I/O
+  /// writes the intrinsic triangulation (connectivity, lengths, signposts, locations) as
+  /// binary blocks; the input mesh is not written (it is the object's own)
+  void write_state(std::ostream& os) const {
+    const Triangulation& t = m_tri;
+    for(const std::vector<int>* v :
+        {&t.next_halfedge, &t.target_vertex, &t.incident_face, &t.vertex_halfedge, &t.face_halfedge,
+         &t.free_vertices, &t.free_edges, &t.free_faces, &m_on_edge_head, &m_on_edge_next})
+      write_block(os, *v);
+    for(const std::vector<double>* v : {&t.edge_length, &t.signpost, &t.vertex_angle_sum})
+      write_block(os, *v);
+    std::vector<int> kind_element;
+    std::vector<double> coordinates;
+    for(const Surface_point& p : m_location) {
+      kind_element.push_back(int(p.kind));
+      kind_element.push_back(p.element);
+      coordinates.insert(coordinates.end(), p.coordinates.begin(), p.coordinates.end());
+    }
+    write_block(os, kind_element);
+    write_block(os, coordinates);
+  }
+  /// reads what `write_state()` wrote for the same input mesh; false if the blocks are
+  /// truncated or inconsistent with each other or with the input (the object is then left
+  /// unchanged)
+  bool read_state(std::istream& is) {
+    Triangulation t;
+    std::vector<int> head, next, kind_element;
+    std::vector<double> coordinates;
+    for(std::vector<int>* v :
+        {&t.next_halfedge, &t.target_vertex, &t.incident_face, &t.vertex_halfedge, &t.face_halfedge,
+         &t.free_vertices, &t.free_edges, &t.free_faces, &head, &next})
+      if(!read_block(is, *v))
+        return false;
+    for(std::vector<double>* v : {&t.edge_length, &t.signpost, &t.vertex_angle_sum})
+      if(!read_block(is, *v))
+        return false;
+    if(!read_block(is, kind_element) || !read_block(is, coordinates))
+      return false;
+    // sizes and index ranges (enough for the navigation never to leave the arrays)
+    const std::size_t nh = t.next_halfedge.size(), nv = t.vertex_halfedge.size(),
+                      nf = t.face_halfedge.size();
+    if(nh % 2 != 0 || t.target_vertex.size() != nh || t.incident_face.size() != nh ||
+       t.signpost.size() != nh || t.edge_length.size() != nh / 2 ||
+       t.vertex_angle_sum.size() != nv || next.size() != nv || kind_element.size() != 2 * nv ||
+       coordinates.size() != 3 * nv || head.size() != m_on_edge_head.size() ||
+       nv < std::size_t(m_num_original_vertices))
+      return false;
+    auto in = [](int i, std::size_t n) {
+      return i == null_index || (i >= 0 && std::size_t(i) < n);
+    };
+    for(std::size_t h = 0; h < nh; ++h)
+      if(!in(t.next_halfedge[h], nh) || !in(t.target_vertex[h], nv) || !in(t.incident_face[h], nf))
+        return false;
+    for(int h : t.vertex_halfedge)
+      if(!in(h, nh))
+        return false;
+    for(int h : t.face_halfedge)
+      if(!in(h, nh))
+        return false;
+    for(int v : head)
+      if(!in(v, nv))
+        return false;
+    for(int v : next)
+      if(!in(v, nv))
+        return false;
+    const Triangulation& I = input();
+    std::vector<Surface_point> location(nv);
+    for(std::size_t v = 0; v < nv; ++v) {
+      Surface_point& p = location[v];
+      const int kind = kind_element[2 * v], e = kind_element[2 * v + 1];
+      if(kind < 0 || kind > 2)
+        return false;
+      p.kind = Surface_point::Kind(kind);
+      p.element = e;
+      const int cap = p.is_vertex() ? I.vertices_capacity()
+                      : p.is_edge() ? I.edges_capacity()
+                                    : I.faces_capacity();
+      if(t.vertex_halfedge[v] != null_index && (e < 0 || e >= cap))
+        return false;
+      for(int c = 0; c < 3; ++c)
+        p.coordinates[std::size_t(c)] = coordinates[3 * v + std::size_t(c)];
+    }
+    m_tri = std::move(t);
+    m_location = std::move(location);
+    m_on_edge_head = std::move(head);
+    m_on_edge_next = std::move(next);
+    return true;
+  }
+
+  /// one array as its size (64 bits) and its elements (native binary)
+  template <class T>
+  static void write_block(std::ostream& os, const std::vector<T>& v) {
+    const std::uint64_t n = v.size();
+    os.write(reinterpret_cast<const char*>(&n), sizeof n);
+    os.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
+  }
+  template <class T>
+  static bool read_block(std::istream& is, std::vector<T>& v) {
+    std::uint64_t n = 0;
+    if(!is.read(reinterpret_cast<char*>(&n), sizeof n) || n > (std::uint64_t(1) << 32))
+      return false;
+    v.resize(std::size_t(n));
+    return bool(is.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))));
   }
 
 private:
