@@ -749,7 +749,8 @@ private:
                 const Eigen::VectorXd& d,
                 double s,
                 Images& out,
-                std::vector<double>* rotation = nullptr) const {
+                std::vector<double>* rotation = nullptr,
+                bool snap = true) const {
     out = x;
     if(rotation)
       rotation->assign(m_n[0] + m_n[1], 0.0);
@@ -783,7 +784,7 @@ private:
         }
         // snap near-edge images onto the edge, as the reference does when it reads images, so
         // that images written and read back give the same CIT
-        if(q.is_face()) {
+        if(snap && q.is_face()) {
           int smallest = 0;
           for(int c = 1; c < 3; ++c)
             if(q.coordinates[c] < q.coordinates[smallest])
@@ -852,7 +853,12 @@ private:
     if(w.trial->initialize_from_points(y, options) == OK)
       return w.trial->energy();
     if(m_set.incremental_trials) {
-      // the images moved inside the current CIT, its connectivity kept
+      // the images moved inside the current CIT, its connectivity kept. They are not snapped
+      // onto input edges: the snap makes images written and read back build the same CIT,
+      // which a CIT reached this way need not be anyway, and an image snapped onto an edge of
+      // its vertex's star could not move there
+      if(!displace(x, w.d, s, y, nullptr, false))
+        return std::numeric_limits<double>::infinity();
       *w.trial = m_cit;
       int held = 0;
       if(w.trial->relocate_images_from_points(y, &held) == OK && (held == 0 || allow_partial)) {
