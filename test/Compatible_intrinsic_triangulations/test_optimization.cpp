@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <random>
+#include <sstream>
 
 using namespace cit_test;
 
@@ -743,14 +744,29 @@ TEST_CASE("ten optimizer steps on the vase lower the energy", "[optimization][da
   REQUIRE(r.status == CIT::Optimization_report::MAX_STEPS);
   // the initial map has 10.4458; ten steps take it well below (measured: about 6)
   REQUIRE(cit.energy() < 0.8 * E0);
-  // the optimized images reload to the same CIT
-  Cit again(p.a, p.b);
   std::array<std::vector<Surface_point>, 2> images;
   for(int side = 0; side < 2; ++side)
     for(int i = 0; i < cit.triangulation(side).number_of_original_vertices(); ++i)
       images[side].push_back(cit.built_from(side, i));
-  REQUIRE(again.initialize_from_points(images, cit.initialization_options()) == CIT::OK);
-  REQUIRE(again.energy() == Approx(cit.energy()).epsilon(1e-12));
+  // the optimized CIT written and read back: the same CIT (incremental trials may have moved
+  // the images inside it, so that a build from them need not give it back)
+  std::stringstream state;
+  cit.write_state(state);
+  Cit restored(p.a, p.b);
+  REQUIRE(restored.read_state(state, images, cit.initialization_options()));
+  REQUIRE(restored.energy() == cit.energy());
+  // with builds only, the optimized images reload to the same CIT
+  Cit built_only(p.a, p.b);
+  REQUIRE(built_only.initialize(p.a_img, p.b_img) == CIT::OK);
+  s.incremental_trials = false;
+  const CIT::Optimization_report r2 = run_optimizer(built_only, s, p);
+  REQUIRE(r2.incremental_cit_trials == 0);
+  for(int side = 0; side < 2; ++side)
+    for(int i = 0; i < built_only.triangulation(side).number_of_original_vertices(); ++i)
+      images[side][std::size_t(i)] = built_only.built_from(side, i);
+  Cit again(p.a, p.b);
+  REQUIRE(again.initialize_from_points(images, built_only.initialization_options()) == CIT::OK);
+  REQUIRE(again.energy() == Approx(built_only.energy()).epsilon(1e-12));
 }
 
 TEST_CASE("anchors stay fixed during optimization", "[optimization]") {
