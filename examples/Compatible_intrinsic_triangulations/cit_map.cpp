@@ -625,6 +625,18 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
         return "option " + arg + " needs a non-empty value";
       return std::string();
     };
+    // an option with the two values `first` and `second`: `flag` becomes whether it is `yes`
+    auto two_way = [&](const char* first, const char* second, const char* yes,
+                       bool& flag) -> std::string {
+      std::string v;
+      std::string e = value(v);
+      if(!e.empty())
+        return e;
+      if(v != first && v != second)
+        return arg + " expects " + first + " or " + second + ", got '" + v + "'";
+      flag = v == yes;
+      return std::string();
+    };
     std::string error;
     if(arg == "--help" || arg == "-h") {
       o.help = true;
@@ -655,14 +667,7 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
         start = comma + 1;
       }
     } else if(arg == "--initial-map") {
-      std::string v;
-      error = value(v);
-      if(error.empty()) {
-        if(v == "tutte" || v == "low-distortion")
-          o.low_distortion_initial_map = v == "low-distortion";
-        else
-          error = "--initial-map expects tutte or low-distortion, got '" + v + "'";
-      }
+      error = two_way("tutte", "low-distortion", "low-distortion", o.low_distortion_initial_map);
     } else if(arg == "--data-dir") {
       error = value(o.data_dir);
       if(error.empty())
@@ -701,14 +706,7 @@ std::string parse_arguments(int argc, char** argv, Options& o) {
           error = "--laplacian-weight expects a non-negative number, got '" + v + "'";
       }
     } else if(arg == "--incremental-trials") {
-      std::string v;
-      error = value(v);
-      if(error.empty()) {
-        if(v == "on" || v == "off")
-          o.incremental_trials = v == "on";
-        else
-          error = "--incremental-trials expects on or off, got '" + v + "'";
-      }
+      error = two_way("on", "off", "on", o.incremental_trials);
     } else if(arg == "--threads") {
       std::string v;
       error = value(v);

@@ -1726,8 +1726,6 @@ public:
   bool relocate_checked(int side, int v, const Surface_point& p, const Surface_point& target) {
     Tri& S = tri[side];
     const Triangulation& t = T(side);
-    if(S.relocate(v, p, true, &target) != OK)
-      return false;
     // the state relocate() changes: spoke lengths, the signposts at both ends of every
     // spoke, v's location
     struct Saved
@@ -1743,7 +1741,8 @@ public:
       h = t.ccw(h);
     } while(h != h0);
     const Surface_point old_location = S.location(v);
-    S.relocate(v, p, false, &target);
+    if(S.relocate(v, p, false, &target) != OK)
+      return false; // refused before anything changed
     bool traced = true;
     std::vector<Surface_point> path;
     for(const Saved& x : saved) {

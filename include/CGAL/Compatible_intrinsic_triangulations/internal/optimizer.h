@@ -782,22 +782,7 @@ private:
                                            : tr.arrival_angle;
           turn = a_end - a_start;
         }
-        // snap near-edge images onto the edge, as the reference does when it reads images, so
-        // that images written and read back give the same CIT
-        if(snap && q.is_face()) {
-          int smallest = 0;
-          for(int c = 1; c < 3; ++c)
-            if(q.coordinates[c] < q.coordinates[smallest])
-              smallest = c;
-          if(q.coordinates[smallest] < m_set.snap_threshold) {
-            q.coordinates[smallest] = 0;
-            const double sum = q.coordinates[0] + q.coordinates[1] + q.coordinates[2];
-            for(double& c : q.coordinates)
-              c /= sum;
-          }
-        }
-        q = Tri::reduce(I, q);
-        if(q.is_vertex() || !q.is_finite())
+        if(!(snap ? snap_near_edge(I, q) : reduce_off_vertex(I, q)))
           return false;
         if(rotation) {
           double across = 0;
@@ -807,6 +792,39 @@ private:
         }
         out[side][i] = q;
       }
+    }
+    return true;
+  }
+
+  // q reduced to its simplest element; false if that is an input vertex (or q is not finite)
+  static bool reduce_off_vertex(const Triangulation& I, Surface_point& q) {
+    q = Tri::reduce(I, q);
+    return !q.is_vertex() && q.is_finite();
+  }
+  // snaps a near-edge image onto the edge, as the reference does when it reads images, so that
+  // images written and read back give the same CIT; then reduce_off_vertex()
+  bool snap_near_edge(const Triangulation& I, Surface_point& q) const {
+    if(q.is_face()) {
+      int smallest = 0;
+      for(int c = 1; c < 3; ++c)
+        if(q.coordinates[c] < q.coordinates[smallest])
+          smallest = c;
+      if(q.coordinates[smallest] < m_set.snap_threshold) {
+        q.coordinates[smallest] = 0;
+        const double sum = q.coordinates[0] + q.coordinates[1] + q.coordinates[2];
+        for(double& c : q.coordinates)
+          c /= sum;
+      }
+    }
+    return reduce_off_vertex(I, q);
+  }
+  // displace(snap = false) followed by this gives displace(snap = true)
+  bool snap_near_edges(Images& y) const {
+    for(int side = 0; side < 2; ++side) {
+      const Triangulation& I = m_cit.core().tri[1 - side].input();
+      for(int i = 0; i < m_n[side]; ++i)
+        if(!m_fixed[side == 0 ? i : m_n[0] + i] && !snap_near_edge(I, y[side][i]))
+          return false;
     }
     return true;
   }
@@ -844,8 +862,13 @@ private:
     // a slot for the build, and a second one if free (the build then processes the two models
     // at once where it can: the result is the same)
     const Slot_holder slot(w.slots, !w.one_slot);
-    Images y;
-    if(!displace(x, w.d, s, y))
+    // the images moved, then snapped near edges for the build (the incremental trial takes
+    // them unsnapped, see below)
+    Images moved, y;
+    if(!displace(x, w.d, s, moved, nullptr, false))
+      return std::numeric_limits<double>::infinity();
+    y = moved;
+    if(!snap_near_edges(y))
       return std::numeric_limits<double>::infinity();
     ++w.builds;
     Initialization_options options = m_cit.initialization_options();
@@ -857,11 +880,9 @@ private:
       // onto input edges: the snap makes images written and read back build the same CIT,
       // which a CIT reached this way need not be anyway, and an image snapped onto an edge of
       // its vertex's star could not move there
-      if(!displace(x, w.d, s, y, nullptr, false))
-        return std::numeric_limits<double>::infinity();
       *w.trial = m_cit;
       int held = 0;
-      if(w.trial->relocate_images_from_points(y, &held) == OK && (held == 0 || allow_partial)) {
+      if(w.trial->relocate_images_from_points(moved, &held) == OK && (held == 0 || allow_partial)) {
         ++w.incremental;
         if(held > 0)
           ++w.partial;
