@@ -6,7 +6,7 @@
 //  "tutte_energy": [A, B], "embedding_energy": [A, B], "min_area_ratio": [A, B],
 //  "matched_landmarks", "landmarks", "landmark_error_mean", "landmark_error_max",
 //  "chordal_map_energy", "distortion_stages", "area_weight", "cit_builds", "cit",
-//  "incompatible_edges", "cit_energy", "cit_seconds"}, ...]}
+//  "incompatible_edges", "cit_energy", "repair_rounds", "repaired_images", "cit_seconds"}, ...]}
 //
 // Variants: "tutte" (orbifold Tutte, no conductivity update), "reweighted" (the default
 // initialization), "low_distortion" (Orbifold_initialization_options::minimize_distortion with
@@ -202,6 +202,8 @@ int main(int argc, char** argv) {
              << (ec == CIT::ERROR_INCOMPATIBLE_CONNECTIVITY ? cit.number_of_incompatible_edges()
                                                             : 0)
              << ", \"cit_energy\": " << (ec == CIT::OK ? number(cit.energy()) : "null")
+             << ", \"repair_rounds\": " << cit.statistics().repair_rounds
+             << ", \"repaired_images\": " << cit.statistics().repaired_images
              << ", \"cit_seconds\": " << number(cit_seconds);
         } else {
           os << ", \"message\": \"" << r.message << "\"";

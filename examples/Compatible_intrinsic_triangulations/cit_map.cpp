@@ -298,6 +298,9 @@ const Counter_field counter_fields[] = {
     {"min_angle", "min_angle_flips", &Stats::min_angle_flips},
     {"min_angle", "energy_flips", &Stats::energy_flips},
     {"orientation", "orientation_switches", &Stats::orientation_switches},
+    {"patch_repair", "repair_rounds", &Stats::repair_rounds},
+    {"patch_repair", "repaired_patches", &Stats::repaired_patches},
+    {"patch_repair", "repaired_images", &Stats::repaired_images},
 };
 
 struct Time_field
@@ -324,13 +327,13 @@ const int number_of_counter_fields = int(sizeof(counter_fields) / sizeof(counter
 const int number_of_time_fields = int(sizeof(time_fields) / sizeof(time_fields[0]));
 
 static_assert(sizeof(Stats) ==
-                  sizeof(long) * 15 + sizeof(std::array<long, 5>) + sizeof(double) * 10,
+                  sizeof(long) * 18 + sizeof(std::array<long, 5>) + sizeof(double) * 10,
               "internal::Cit_statistics changed: update counter_fields / time_fields and the "
               "merge_patterns handling in cit_map.cpp so that the report lists every field");
 
 const char* const stage_order[] = {
-    "insert",    "delaunay", "merge_nearby", "flip_to_compatible", "explore", "merge_patterns",
-    "convexify", "split",    "min_angle",    "orientation",        "total"};
+    "insert",    "delaunay", "merge_nearby", "flip_to_compatible", "explore",      "merge_patterns",
+    "convexify", "split",    "min_angle",    "orientation",        "patch_repair", "total"};
 
 Json stats_to_json(const Stats& st) {
   Json j = Json::object();

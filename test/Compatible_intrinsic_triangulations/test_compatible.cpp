@@ -531,6 +531,7 @@ TEST_CASE("straight patch corners count as reflex in the merge patterns", "[comp
           Cit cit(p.a, p.b);
           CIT::Initialization_options io;
           io.straight_angle_tolerance = tolerance;
+          io.patch_repair_rounds = 0; // the rule alone (the repair builds most of the others)
           const CIT::Error_code ec = cit.initialize(p.a_img, p.b_img, io);
           INFO("genus " << genus << " noise " << noise << " seed " << seed << " tolerance "
                         << tolerance << ": " << cit.message());
@@ -549,4 +550,69 @@ TEST_CASE("straight patch corners count as reflex in the merge patterns", "[comp
              << "reflex; pattern-1 merges " << pattern1_reference << " and " << pattern1_default);
   REQUIRE(built_default >= built_reference + cases / 4);
   REQUIRE(pattern1_default > pattern1_reference);
+}
+
+TEST_CASE("patch repair builds CITs where flips and merges leave incompatible patches",
+          "[compatible][repair]") {
+  // strongly scrambled images leave incompatible patches; the repair replaces the images inside
+  // them by those of a bijection of the two sides' patches and builds again
+  int failed_without = 0, repaired = 0;
+  for(int genus = 0; genus < 2; ++genus)
+    for(unsigned seed : {1u, 2u, 3u, 4u}) {
+      Pair p;
+      make_generated_pair(p, 3000, genus);
+      std::mt19937 gen(seed);
+      std::uniform_real_distribution<double> u(0.01, 1);
+      for(auto v : vertices(p.a)) {
+        std::array<double, 3> w{{u(gen), u(gen), u(gen)}};
+        const double s = w[0] + w[1] + w[2];
+        p.a_img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
+      }
+      CIT::Initialization_options plain;
+      plain.patch_repair_rounds = 0;
+      Cit reference(p.a, p.b);
+      const CIT::Error_code ec0 = reference.initialize(p.a_img, p.b_img, plain);
+      if(ec0 != CIT::ERROR_INCOMPATIBLE_CONNECTIVITY)
+        continue;
+      ++failed_without;
+      REQUIRE(reference.statistics().repair_rounds == 0);
+      Cit cit(p.a, p.b);
+      const CIT::Error_code ec = cit.initialize(p.a_img, p.b_img);
+      INFO("genus " << genus << " seed " << seed << ": " << cit.message());
+      const auto& st = cit.statistics();
+      CHECK(st.repair_rounds >= 1);
+      require_valid(cit.triangulation(0));
+      require_valid(cit.triangulation(1));
+      REQUIRE(cit.core().maps_consistent());
+      if(ec != CIT::OK) {
+        REQUIRE(ec == CIT::ERROR_INCOMPATIBLE_CONNECTIVITY);
+        REQUIRE(cit.message().find("patch repair round") != std::string::npos);
+        continue;
+      }
+      ++repaired;
+      CHECK(st.repaired_images > 0);
+      CHECK(st.repaired_patches > 0);
+      // valid for the images given: the repaired vertices count as moved
+      std::ostringstream os;
+      const bool valid = cit.is_valid(p.a_img, p.b_img, &os);
+      INFO(os.str());
+      REQUIRE(valid);
+      CHECK(cit.number_of_moved_vertices(0) + cit.number_of_moved_vertices(1) > 0);
+      // the repaired images (built_image) build the same CIT without repair
+      auto a2 = p.a.add_property_map<Mesh::Vertex_index, Loc>("v:repaired").first;
+      auto b2 = p.b.add_property_map<Mesh::Vertex_index, Loc>("v:repaired").first;
+      for(auto v : vertices(p.a))
+        a2[v] = cit.built_image(0, int(v));
+      for(auto v : vertices(p.b))
+        b2[v] = cit.built_image(1, int(v));
+      Cit again(p.a, p.b);
+      REQUIRE(again.initialize(a2, b2, plain) == CIT::OK);
+      CHECK(again.triangulation(0).number_of_vertices() ==
+            cit.triangulation(0).number_of_vertices());
+      CHECK(again.energy() == Approx(cit.energy()).epsilon(1e-9));
+    }
+  WARN("scrambled images: " << failed_without << " builds failed without repair, " << repaired
+                            << " of them built with it");
+  REQUIRE(failed_without > 0);
+  REQUIRE(repaired > 0);
 }

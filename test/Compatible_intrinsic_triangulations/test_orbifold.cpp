@@ -309,6 +309,52 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
   }
 }
 
+TEST_CASE("SHREC stress images: the CIT builds from uneven initializer images",
+          "[orbifold][shrec][repair]") {
+  // images of the initializer that leave incompatible patches after flips and merges (issue 18,
+  // part 2): the plain Tutte images of 382/384 (82 incompatible edges) and the reweighted ones of
+  // 381/384 (8); the patch repair builds the CIT from both
+  struct Case
+  {
+    int a, b;
+    bool reweighted;
+  };
+  for(const Case& k : {Case{381, 384, true}, Case{382, 384, false}}) {
+    Shrec a, b;
+    if(!load_shrec(k.a, a) || !load_shrec(k.b, b))
+      return;
+    CIT::Orbifold_initialization_options o;
+    if(!k.reweighted)
+      o.max_reweighting_iterations = 0;
+    Image_map ab = a.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+    Image_map ba = b.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+    const CIT::Orbifold_initialization_result r = CIT::compute_orbifold_initial_images(
+        a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o, get(CGAL::vertex_point, a.mesh),
+        get(CGAL::vertex_point, b.mesh));
+    INFO(k.a << "-" << k.b << (k.reweighted ? " reweighted: " : " tutte: ") << r.message);
+    REQUIRE(r.ok);
+    Cit cit(a.mesh, b.mesh);
+    CIT::Initialization_options io;
+    io.fix_anchors = true;
+    const CIT::Error_code ec = cit.initialize(ab, ba, io);
+    INFO(cit.message());
+    REQUIRE(ec == CIT::OK);
+    std::ostringstream os;
+    const bool valid = cit.is_valid(ab, ba, &os);
+    INFO(os.str());
+    CHECK(valid);
+    const auto& st = cit.statistics();
+    WARN(k.a << "-" << k.b << (k.reweighted ? " reweighted" : " tutte") << ": " << st.repair_rounds
+             << " repair round(s), " << st.repaired_images << " images repaired, energy "
+             << cit.energy());
+    // the cones stay anchors at their partners
+    for(std::size_t c : r.cones) {
+      const int v = int(a.landmarks[c]);
+      CHECK(cit.corresponding_vertex(0, v) == int(b.landmarks[c]));
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Lowering the distortion of the orbifold embeddings (internal/seamless_distortion.h)
 

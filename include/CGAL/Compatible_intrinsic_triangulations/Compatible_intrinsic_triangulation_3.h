@@ -11,6 +11,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/parallel.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/patch_repair.h>
 
 #include <array>
 #include <chrono>
@@ -60,6 +61,12 @@ struct Initialization_options
   /// flip lowers the symmetric Dirichlet energy of its two faces by more than this relative
   /// amount; negative (the default): no such flips, the connectivity of the paper
   double energy_flip_margin = -1;
+  /// rounds of patch repair when incompatible patches remain: the images of the vertices inside
+  /// each patch are replaced by those of a bijection between the two sides' patches (two Tutte
+  /// embeddings of the patches onto one disk, their common boundary fixed), the rest of the map
+  /// untouched, and the CIT is built again; round k grows the patches by k rings of compatible
+  /// faces. 0: fail as the reference does. The optimizer's trial builds never repair.
+  int patch_repair_rounds = 4;
 };
 
 /// \ingroup PkgCITRef
@@ -193,9 +200,51 @@ public:
   }
 
 #ifndef DOXYGEN_RUNNING
-  /// `initialize()` from the images as surface points of the other input mesh (index-based)
+  /// `initialize()` from the images as surface points of the other input mesh (index-based).
+  /// While incompatible patches remain, the images inside them are repaired (see
+  /// `Initialization_options::patch_repair_rounds`) and the CIT is built again from the repaired
+  /// images, which `vertex_image()` then returns.
   Error_code initialize_from_points(const std::array<std::vector<Surface_point>, 2>& images,
                                     const Initialization_options& options) {
+    const auto t_start = std::chrono::steady_clock::now();
+    Error_code ec = build_from_points(images, options);
+    if(ec != ERROR_INCOMPATIBLE_CONNECTIVITY || options.patch_repair_rounds <= 0)
+      return ec;
+    std::array<std::vector<Surface_point>, 2> repaired = images;
+    long repaired_patches = 0, repaired_images = 0;
+    int rounds = 0;
+    for(int round = 0; round < options.patch_repair_rounds && ec == ERROR_INCOMPATIBLE_CONNECTIVITY;
+        ++round)
+    {
+      ++rounds;
+      // each round grows the patches by one more ring of compatible faces
+      const internal::Patch_repair_counts k =
+          internal::Patch_repair<typename Traits::Layout_kernel>(m_core).repair(repaired, round);
+      if(k.images == 0)
+        continue; // nothing changed: the core still holds the failed state, grown next round
+      repaired_patches += k.repaired;
+      repaired_images += k.images;
+      ec = build_from_points(repaired, options);
+    }
+    if(ec == OK) // the repaired vertices are off the images given, as merged ones may be
+      for(int s = 0; s < 2; ++s)
+        for(std::size_t i = 0; i < images[s].size(); ++i)
+          if(!(repaired[s][i] == images[s][i]))
+            m_core.moved[s][i] = 1;
+    m_core.stats.repair_rounds = rounds;
+    m_core.stats.repaired_patches = repaired_patches;
+    m_core.stats.repaired_images = repaired_images;
+    m_core.stats.seconds_total = m_core.seconds_since(t_start);
+    if(ec != OK)
+      m_message +=
+          " after " + std::to_string(rounds) + " patch repair round" + (rounds == 1 ? "" : "s");
+    return ec;
+  }
+
+private:
+  // one CIT construction from the images, without patch repair
+  Error_code build_from_points(const std::array<std::vector<Surface_point>, 2>& images,
+                               const Initialization_options& options) {
     typedef std::chrono::steady_clock Clock;
     const auto t_start = Clock::now();
     invalidate_overlay();
@@ -308,6 +357,8 @@ public:
     c.stats.seconds_total = c.seconds_since(t_start);
     return OK;
   }
+
+public:
 #endif
 
 #ifndef DOXYGEN_RUNNING
@@ -460,8 +511,10 @@ public:
 
   /// returns the image of input vertex `i` of `side` that the current CIT was built from (by
   /// `initialize()`, or by the last accepted step of `optimize()`), after the snapping of
-  /// `Initialization_options::zero_weight`. Building a CIT again from these images gives the
-  /// same CIT; `current_image()` can differ where merging moved a vertex.
+  /// `Initialization_options::zero_weight`, and after the patch repair of
+  /// `Initialization_options::patch_repair_rounds` (these are then not the images given).
+  /// Building a CIT again from these images gives the same CIT; `current_image()` can differ
+  /// where merging moved a vertex.
   /// \pre `is_compatible()`
   Face_location built_image(int side, Index i) const {
     CGAL_precondition(is_compatible());
@@ -500,7 +553,8 @@ public:
   /// triangulations; the connectivities are identical (every vertex, edge and face has a
   /// partner, with the same orientation); every vertex of a side sits at its image on the
   /// other side's input mesh up to `tolerance` times the mean input edge length, unless it was
-  /// merged; no face is degenerate. Writes the first problem to `os`.
+  /// merged or repaired (`number_of_moved_vertices()`); no face is degenerate. Writes the first
+  /// problem to `os`.
   template <class ImageMapA, class ImageMapB>
   bool is_valid(const ImageMapA& a_to_b,
                 const ImageMapB& b_to_a,
@@ -569,7 +623,8 @@ public:
 
   /// returns the number of input vertices of side `side` whose copy on the other side was
   /// moved off its image by merging (a nearby-pair collapse, or a vertex-to-vertex image split
-  /// apart again); `is_valid()` does not require these to sit at their images
+  /// apart again) or by the patch repair (`Initialization_options::patch_repair_rounds`);
+  /// `is_valid()` does not require these to sit at their images
   int number_of_moved_vertices(int side) const {
     return int(std::count(m_core.moved[side].begin(), m_core.moved[side].end(), 1));
   }

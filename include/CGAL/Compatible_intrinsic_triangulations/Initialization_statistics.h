@@ -27,11 +27,15 @@ struct Initialization_statistics
   long exploration_flips = 0;  ///< pair flips tried by ExploreVariations
   /// merges by pattern, in the order tried: paper patterns 1, 2, 3, hourglass (5), 4
   std::array<long, 5> merge_patterns{{0, 0, 0, 0, 0}};
-  long relocations = 0;              ///< vertices moved by the convexification of concave patches
-  long splits = 0;                   ///< merged vertices split apart
-  long min_angle_flips = 0;          ///< pair flips raising the minimum angle
-  long energy_flips = 0;             ///< pair flips lowering the distortion energy
-  long orientation_switches = 0;     ///< halfedge side switches of the orientation normalization
+  long relocations = 0;          ///< vertices moved by the convexification of concave patches
+  long splits = 0;               ///< merged vertices split apart
+  long min_angle_flips = 0;      ///< pair flips raising the minimum angle
+  long energy_flips = 0;         ///< pair flips lowering the distortion energy
+  long orientation_switches = 0; ///< halfedge side switches of the orientation normalization
+  long repair_rounds =
+      0; ///< rounds of patch repair (`Initialization_options::patch_repair_rounds`)
+  long repaired_patches = 0;         ///< incompatible patches whose interior images were replaced
+  long repaired_images = 0;          ///< vertex images replaced by the patch repair
   double seconds_insert = 0;         ///< insertion of the vertex images
   double seconds_delaunay = 0;       ///< restricted Delaunay flipping
   double seconds_merge_nearby = 0;   ///< merging nearby vertex pairs

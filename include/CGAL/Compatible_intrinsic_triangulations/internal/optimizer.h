@@ -231,6 +231,7 @@ private:
     Initialization_options o = m_cit.initialization_options();
     o.energy_flip_margin = m_set.final_energy_flip_margin;
     o.threads = std::min(2, std::max(1, m_set.threads));
+    o.patch_repair_rounds = 0; // the images are the optimizer's own
     const Images x = images(m_cit);
     Cit rebuilt(m_cit);
     if(rebuilt.initialize_from_points(x, o) != OK || !(rebuilt.energy() <= m_cit.energy())) {
@@ -873,6 +874,7 @@ private:
     ++w.builds;
     Initialization_options options = m_cit.initialization_options();
     options.threads = slot.has_second() ? 2 : 1;
+    options.patch_repair_rounds = 0; // a trial's images are the line search's, not to repair
     if(w.trial->initialize_from_points(y, options) == OK)
       return w.trial->energy();
     if(m_set.incremental_trials) {

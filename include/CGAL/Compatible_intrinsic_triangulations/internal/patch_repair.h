@@ -1,0 +1,544 @@
+// Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_PATCH_REPAIR_H
+#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_PATCH_REPAIR_H
+
+// Repair of the vertex images inside the incompatible patches that a failed CIT construction
+// leaves (issue 18, part 2): the images of the vertices inside a patch are replaced by those of
+// a map that is bijective by construction, and the rest of the map is left untouched.
+//
+// A patch pair (P_A, P_B) is bounded by compatible edges: the same cycle of vertices on both
+// sides, around the same vertices. Each side's patch, a triangulated disk, is embedded in the
+// unit disk by a Tutte embedding with mean-value weights (Floater 2003) from its intrinsic
+// lengths and angles, the boundary cycle on the circle at the same parameters on both sides
+// (the mean of the two sides' relative boundary lengths). phi_A and phi_B are then bijections
+// onto the disk (convex boundary, positive weights; every embedded face is checked with the
+// layout kernel's orientation predicate), and psi = phi_B^-1 o phi_A is a bijection of the two
+// patches that is the identity on their common boundary. The new image of every vertex inside
+// the patch is its image under psi (A's vertices) or psi^-1 (B's vertices). A CIT is then built
+// again from the repaired images (Compatible_intrinsic_triangulation_3::initialize()): where
+// the old images sheared the patch beyond what flips and merges can resolve, the repaired ones
+// follow two embeddings that each respect their own side's triangulation.
+
+#include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Compatible_intrinsic_triangulations {
+namespace internal {
+
+/// counters of one call of `repair_patch_images()`
+struct Patch_repair_counts
+{
+  int patches = 0;  ///< incompatible patch pairs found
+  int repaired = 0; ///< patch pairs whose interior images were replaced
+  int images = 0;   ///< vertex images replaced
+  // patch pairs left alone, by reason
+  int not_grown = 0;    ///< growing reached another incompatible patch
+  int not_disks = 0;    ///< a side is not a disk, or has no vertex inside
+  int not_matching = 0; ///< boundaries or inside vertices differ, or an anchor is inside
+  int not_embedded = 0; ///< a Tutte embedding has a face that is not counterclockwise
+  int not_located = 0;  ///< an embedded vertex is not inside the other side's embedding
+};
+
+template <class LayoutKernel>
+class Patch_repair
+{
+  typedef Cit_core<LayoutKernel> Core;
+  typedef typename Core::Patch Patch;
+  typedef Signpost_core<LayoutKernel> Tri;
+
+public:
+  explicit Patch_repair(const Core& core)
+    : c(core) {}
+
+  /// replaces, in `images` (per side, the images of its input vertices on the other input
+  /// mesh), the images of the vertices inside every incompatible patch pair of the core (each
+  /// patch first grown by `rings` rings of compatible faces); patches that are not disks, whose
+  /// boundaries do not correspond, that hold an anchor inside or whose embedding is not valid
+  /// are left alone
+  Patch_repair_counts repair(std::array<std::vector<Surface_point>, 2>& images, int rings) const {
+    Patch_repair_counts counts;
+    const std::vector<std::pair<Patch, Patch>> pairs = c.extract_patches(false);
+    counts.patches = int(pairs.size());
+    // the regions of A to repair, one per patch, merged where they overlap
+    std::vector<std::vector<int>> regions;
+    std::vector<int> owner(std::size_t(T(0).faces_capacity()), -1); // face -> region
+    for(const auto& pp : pairs) {
+      if(owner[std::size_t(pp.first.faces.front())] >= 0)
+        continue; // inside the region of an earlier patch
+      std::vector<int> faces = pp.first.faces;
+      bool ok = closure(faces, rings);
+      for(bool merged = ok; merged && ok;) {
+        merged = false;
+        std::vector<int> absorbed;
+        for(int f : faces)
+          if(owner[std::size_t(f)] >= 0)
+            absorbed.push_back(owner[std::size_t(f)]);
+        std::sort(absorbed.begin(), absorbed.end());
+        absorbed.erase(std::unique(absorbed.begin(), absorbed.end()), absorbed.end());
+        for(int r : absorbed) {
+          for(int f : regions[std::size_t(r)]) {
+            faces.push_back(f);
+            owner[std::size_t(f)] = -1;
+          }
+          regions[std::size_t(r)].clear();
+          merged = true;
+        }
+        if(merged) {
+          std::sort(faces.begin(), faces.end());
+          faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+          ok = closure(faces, 0);
+        }
+      }
+      if(!ok) {
+        ++counts.not_grown;
+        continue;
+      }
+      for(int f : faces)
+        owner[std::size_t(f)] = int(regions.size());
+      regions.push_back(std::move(faces));
+    }
+    std::unordered_set<Vertex_id> done; // a vertex's image is replaced at most once per call
+    for(const std::vector<int>& faces : regions) {
+      if(faces.empty())
+        continue; // merged into a later one
+      Patch PA, PB;
+      PA.side = 0;
+      PA.faces = faces;
+      c.analyse_patch(PA);
+      const bool ok = PA.loops.size() == 1 && region_b(PA, PB);
+      if(!ok) {
+        ++counts.not_grown;
+        continue;
+      }
+      const int n = repair_pair(PA, PB, images, done, counts);
+      if(n > 0) {
+        ++counts.repaired;
+        counts.images += n;
+      }
+    }
+    return counts;
+  }
+
+private:
+  const Core& c;
+
+  const Triangulation& T(int side) const { return c.T(side); }
+
+  // ------------------------------------------------------------------ patch regions
+  /// the region of A to repair around the faces `seed`: grown by `rings` rings of
+  /// vertex-adjacent faces, the faces across every incompatible border edge added, and the holes
+  /// (the parts of the complement that are not the largest, found by flooding at most half of
+  /// the surface from each border loop) filled, until the region is bounded by compatible edges
+  /// (replacing `faces`); false if it covers half of the surface
+  bool closure(std::vector<int>& faces, int rings) const {
+    const Triangulation& t = T(0);
+    const std::size_t half = std::size_t(t.number_of_faces()) / 2;
+    std::unordered_set<int> in(faces.begin(), faces.end());
+    auto add = [&](int f) {
+      if(in.insert(f).second)
+        faces.push_back(f);
+    };
+    for(int r = 0; r < rings; ++r) {
+      const std::vector<int> current = faces;
+      for(int f : current)
+        for(int h : t.face_halfedges(f)) {
+          int g = h;
+          do {
+            add(t.face(g));
+            g = t.ccw(g);
+          } while(g != h);
+        }
+    }
+    for(bool changed = true; changed;) {
+      changed = false;
+      if(faces.size() > half)
+        return false;
+      // incompatible border edges: the face across joins the region
+      const std::vector<int> current = faces;
+      for(int f : current)
+        for(int h : t.face_halfedges(f))
+          if(!in.count(t.face(h ^ 1)) && !c.is_compatible(0, h >> 1)) {
+            add(t.face(h ^ 1));
+            changed = true;
+          }
+      if(changed)
+        continue;
+      // holes: flood the complement from each border face, at most half of the surface
+      std::unordered_set<int> seen;
+      for(int f : current)
+        for(int h : t.face_halfedges(f)) {
+          const int g0 = t.face(h ^ 1);
+          if(in.count(g0) || seen.count(g0))
+            continue;
+          std::vector<int> component{g0}, stack{g0};
+          seen.insert(g0);
+          bool outside = false;
+          while(!stack.empty() && !outside) {
+            const int g = stack.back();
+            stack.pop_back();
+            for(int k : t.face_halfedges(g)) {
+              const int x = t.face(k ^ 1);
+              if(in.count(x) || seen.count(x))
+                continue;
+              seen.insert(x);
+              component.push_back(x);
+              stack.push_back(x);
+            }
+            outside = component.size() > half;
+          }
+          if(!outside) {
+            for(int x : component)
+              add(x);
+            changed = true;
+          }
+        }
+    }
+    return true;
+  }
+
+  /// the region of B bounded by the partners of the border of `PA` (on the same side of them):
+  /// a flood of B's faces that does not cross those edges; false if it covers half of B
+  bool region_b(const Patch& PA, Patch& out) const {
+    const Triangulation& t = T(1);
+    const std::size_t half = std::size_t(t.number_of_faces()) / 2;
+    std::unordered_set<int> border;
+    std::vector<int> stack;
+    for(int h : PA.loops[0]) {
+      const int g = c.partner_halfedge(0, h);
+      if(g == null_index)
+        return false;
+      border.insert(g >> 1);
+      stack.push_back(t.face(g));
+    }
+    std::unordered_set<int> in(stack.begin(), stack.end());
+    std::vector<int> faces(in.begin(), in.end());
+    std::sort(faces.begin(), faces.end());
+    stack = faces;
+    while(!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for(int h : t.face_halfedges(f)) {
+        const int g = t.face(h ^ 1);
+        if(border.count(h >> 1) || in.count(g))
+          continue;
+        in.insert(g);
+        faces.push_back(g);
+        stack.push_back(g);
+        if(faces.size() > half)
+          return false;
+      }
+    }
+    out = Patch();
+    out.side = 1;
+    out.faces = faces;
+    c.analyse_patch(out);
+    return out.loops.size() == 1;
+  }
+
+  bool is_disk(const Patch& P) const {
+    if(P.loops.size() != 1)
+      return false;
+    const long V = long(P.vertices.size()),
+               E = long(P.interior_edges.size() + P.boundary_edges.size()),
+               F = long(P.faces.size());
+    return V - E + F == 1 && long(P.loops[0].size()) + long(P.interior_vertices.size()) == V;
+  }
+
+  // ------------------------------------------------------------------ one patch pair
+  int repair_pair(const Patch& PA,
+                  const Patch& PB,
+                  std::array<std::vector<Surface_point>, 2>& images,
+                  std::unordered_set<Vertex_id>& done,
+                  Patch_repair_counts& counts) const {
+    if(!is_disk(PA) || !is_disk(PB) || PA.interior_vertices.empty()) {
+      ++counts.not_disks;
+      return 0;
+    }
+    ++counts.not_matching; // until the correspondence is checked
+    // the boundary cycles, as ids, must be the same up to rotation
+    std::vector<int> loopA = PA.loops[0], loopB = PB.loops[0];
+    if(loopA.size() != loopB.size())
+      return 0;
+    const std::size_t m = loopA.size();
+    auto loop_id = [&](int side, int h) { return c.id[side][T(side).source(h)]; };
+    std::size_t shift = m;
+    for(std::size_t k = 0; k < m; ++k)
+      if(loop_id(1, loopB[k]) == loop_id(0, loopA[0])) {
+        shift = k;
+        break;
+      }
+    if(shift == m)
+      return 0;
+    std::rotate(loopB.begin(), loopB.begin() + long(shift), loopB.end());
+    for(std::size_t k = 0; k < m; ++k)
+      if(loop_id(0, loopA[k]) != loop_id(1, loopB[k]))
+        return 0;
+    // the vertices inside. None may be repaired already. A vertex inside on one side only must
+    // have an image that can move into the other side's patch: an input vertex of that first
+    // side (alone, or merged with one of the other side). An anchor must be inside on both.
+    const Vertex_id nA = c.n[0], nAB = Vertex_id(c.n[0]) + c.n[1];
+    auto has_a = [&](Vertex_id x) { return x < nA || c.is_merged_id(x); };
+    auto has_b = [&](Vertex_id x) { return (x >= nA && x < nAB) || c.is_merged_id(x); };
+    std::unordered_set<Vertex_id> inA, inB, anchors;
+    for(int v : PA.interior_vertices) {
+      if(done.count(c.id[0][v]))
+        return 0;
+      inA.insert(c.id[0][v]);
+      if(c.is_anchor(0, v))
+        anchors.insert(c.id[0][v]);
+    }
+    for(int v : PB.interior_vertices) {
+      if(done.count(c.id[1][v]))
+        return 0;
+      inB.insert(c.id[1][v]);
+    }
+    for(Vertex_id x : inA)
+      if(!inB.count(x) && (!has_a(x) || anchors.count(x)))
+        return 0;
+    for(Vertex_id x : inB)
+      if(!inA.count(x) && (!has_b(x) || c.is_anchor(1, c.vertex_of[1].find(x)->second)))
+        return 0;
+    --counts.not_matching;
+    // the boundary parameters: the mean of both sides' relative lengths
+    std::vector<double> param(m + 1, 0.0);
+    {
+      double sum[2] = {0, 0};
+      for(std::size_t k = 0; k < m; ++k) {
+        sum[0] += T(0).length(loopA[k]);
+        sum[1] += T(1).length(loopB[k]);
+      }
+      if(!(sum[0] > 0) || !(sum[1] > 0))
+        return 0;
+      for(std::size_t k = 0; k < m; ++k)
+        param[k + 1] =
+            param[k] + 0.5 * (T(0).length(loopA[k]) / sum[0] + T(1).length(loopB[k]) / sum[1]);
+    }
+    std::unordered_map<int, Vec2> posA, posB;
+    if(!embed_both(PA, PB, loopA, loopB, param, anchors, posA, posB)) {
+      ++counts.not_embedded;
+      return 0;
+    }
+    ++counts.not_located; // until every vertex is located
+    // the new images: A's vertices through psi, B's through psi^-1 (anchors stay)
+    std::vector<std::pair<int, Surface_point>> newA, newB; // (input vertex, image)
+    for(int vA : PA.interior_vertices) {
+      const Vertex_id x = c.id[0][vA];
+      if(!has_a(x) || anchors.count(x))
+        continue;
+      Surface_point p;
+      if(!locate(PB, posB, posA.at(vA), p))
+        return 0;
+      newA.emplace_back(c.is_merged_id(x) ? c.decode_merged(x).first : int(x), p);
+    }
+    for(int vB : PB.interior_vertices) {
+      const Vertex_id x = c.id[1][vB];
+      if(!has_b(x) || anchors.count(x))
+        continue;
+      Surface_point p;
+      if(!locate(PA, posA, posB.at(vB), p))
+        return 0;
+      newB.emplace_back(c.is_merged_id(x) ? c.decode_merged(x).second : int(x - nA), p);
+    }
+    --counts.not_located;
+    for(const auto& ap : newA)
+      images[0][ap.first] = ap.second;
+    for(const auto& bp : newB)
+      images[1][bp.first] = bp.second;
+    done.insert(inA.begin(), inA.end());
+    done.insert(inB.begin(), inB.end());
+    return int(newA.size() + newB.size());
+  }
+
+  /// both Tutte embeddings, with each anchor inside at the same position on both: one side
+  /// embedded freely (mean-value weights, else uniform ones), the other with its anchors fixed
+  /// where the first put them; A first, else B first
+  bool embed_both(const Patch& PA,
+                  const Patch& PB,
+                  const std::vector<int>& loopA,
+                  const std::vector<int>& loopB,
+                  const std::vector<double>& param,
+                  const std::unordered_set<Vertex_id>& anchors,
+                  std::unordered_map<int, Vec2>& posA,
+                  std::unordered_map<int, Vec2>& posB) const {
+    const Patch* P[2] = {&PA, &PB};
+    const std::vector<int>* loop[2] = {&loopA, &loopB};
+    std::unordered_map<int, Vec2>* pos[2] = {&posA, &posB};
+    for(int first = 0; first < 2; ++first) {
+      const int second = 1 - first;
+      auto embed_side = [&](int s, const std::unordered_map<int, Vec2>& fixed) {
+        for(bool uniform : {false, true}) {
+          pos[s]->clear();
+          if(embed(*P[s], *loop[s], param, uniform, fixed, *pos[s]))
+            return true;
+        }
+        return false;
+      };
+      if(!embed_side(first, {}))
+        return false; // the free embedding fails either way
+      std::unordered_map<int, Vec2> fixed;
+      for(Vertex_id x : anchors)
+        fixed[c.vertex_of[second].find(x)->second] =
+            pos[first]->at(c.vertex_of[first].find(x)->second);
+      if(embed_side(second, fixed))
+        return true;
+      if(anchors.empty())
+        return false; // the same free embedding would fail again
+    }
+    // both free, then both with their anchors at the midpoints of the two free positions
+    std::unordered_map<int, Vec2> free[2];
+    for(int s = 0; s < 2; ++s) {
+      if(!embed(*P[s], *loop[s], param, false, {}, free[s]))
+        return false;
+    }
+    std::unordered_map<int, Vec2> fixed[2];
+    for(Vertex_id x : anchors) {
+      const int v[2] = {c.vertex_of[0].find(x)->second, c.vertex_of[1].find(x)->second};
+      const Vec2 mid = 0.5 * (free[0].at(v[0]) + free[1].at(v[1]));
+      for(int s = 0; s < 2; ++s)
+        fixed[s][v[s]] = mid;
+    }
+    for(int s = 0; s < 2; ++s) {
+      pos[s]->clear();
+      if(!embed(*P[s], *loop[s], param, false, fixed[s], *pos[s]))
+        return false;
+    }
+    return true;
+  }
+
+  /// Tutte embedding of the patch with mean-value weights (or uniform ones), the boundary loop
+  /// on the unit circle at `param` and the vertices of `fixed` where it says; false unless
+  /// every face is embedded counterclockwise
+  bool embed(const Patch& P,
+             const std::vector<int>& loop,
+             const std::vector<double>& param,
+             bool uniform,
+             const std::unordered_map<int, Vec2>& fixed,
+             std::unordered_map<int, Vec2>& pos) const {
+    const Triangulation& t = T(P.side);
+    for(std::size_t k = 0; k < loop.size(); ++k)
+      pos[t.source(loop[k])] = Vec2::polar(1.0, two_pi * param[k]);
+    for(const auto& vp : fixed)
+      pos[vp.first] = vp.second;
+    std::unordered_map<int, int> index;
+    for(int v : P.interior_vertices)
+      if(!fixed.count(v))
+        index.emplace(v, int(index.size()));
+    const int m = int(index.size());
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::VectorXd bx = Eigen::VectorXd::Zero(m), by = Eigen::VectorXd::Zero(m);
+    for(const auto& vi : index) {
+      const int v = vi.first, i = vi.second;
+      double diagonal = 0;
+      int h = t.vertex_halfedge[v], h0 = h;
+      do {
+        const int j = t.target(h);
+        // mean-value weight: tan of the half angles at v on both sides of the edge, over its
+        // length (positive for every triangle that is not degenerate)
+        const double w = uniform ? 1.0
+                                 : (std::tan(0.5 * t.corner_angle(h)) +
+                                    std::tan(0.5 * t.corner_angle(t.next(h ^ 1)))) /
+                                       t.length(h);
+        if(!std::isfinite(w) || !(w > 0))
+          return false;
+        diagonal += w;
+        const auto it = index.find(j);
+        if(it != index.end()) {
+          triplets.emplace_back(i, it->second, -w);
+        } else {
+          const Vec2& q = pos.at(j);
+          bx[i] += w * q.x;
+          by[i] += w * q.y;
+        }
+        h = t.ccw(h);
+      } while(h != h0);
+      triplets.emplace_back(i, i, diagonal);
+    }
+    if(m > 0) {
+      Eigen::SparseMatrix<double> L(m, m);
+      L.setFromTriplets(triplets.begin(), triplets.end());
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+      solver.compute(L);
+      if(solver.info() != Eigen::Success)
+        return false;
+      const Eigen::VectorXd x = solver.solve(bx), y = solver.solve(by);
+      if(solver.info() != Eigen::Success)
+        return false;
+      for(const auto& vi : index) {
+        if(!std::isfinite(x[vi.second]) || !std::isfinite(y[vi.second]))
+          return false;
+        pos[vi.first] = Vec2(x[vi.second], y[vi.second]);
+      }
+    }
+    for(int f : P.faces) {
+      const std::array<int, 3> w = t.face_vertices(f);
+      if(!Tri::left_turn(pos.at(w[0]), pos.at(w[1]), pos.at(w[2])))
+        return false;
+    }
+    return true;
+  }
+
+  /// the point of the patch P's side whose embedding position is q: the face of P that
+  /// contains q (the largest smallest barycentric coordinate) and q's coordinates in it, on
+  /// the input mesh
+  bool locate(const Patch& P,
+              const std::unordered_map<int, Vec2>& pos,
+              const Vec2& q,
+              Surface_point& out) const {
+    const Triangulation& t = T(P.side);
+    int best = null_index;
+    double best_min = -std::numeric_limits<double>::infinity();
+    std::array<double, 3> best_b{{0, 0, 0}};
+    for(int f : P.faces) {
+      const std::array<int, 3> w = t.face_vertices(f);
+      const Vec2 a = pos.at(w[0]), b = pos.at(w[1]), d = pos.at(w[2]);
+      const double area = cross(b - a, d - a);
+      if(!(area > 0))
+        continue;
+      const std::array<double, 3> l{
+          {cross(b - q, d - q) / area, cross(d - q, a - q) / area, cross(a - q, b - q) / area}};
+      const double lo = std::min({l[0], l[1], l[2]});
+      if(lo > best_min) {
+        best_min = lo;
+        best = f;
+        best_b = l;
+      }
+    }
+    if(best == null_index)
+      return false;
+    double sum = 0;
+    for(double& l : best_b) {
+      l = std::max(l, 0.0);
+      sum += l;
+    }
+    if(!(sum > 0))
+      return false;
+    for(double& l : best_b)
+      l /= sum;
+    // a point at a vertex of the patch would share that vertex's image
+    if(std::max({best_b[0], best_b[1], best_b[2]}) >= 1)
+      return false;
+    out = c.tri[P.side].equivalent_point_on_input(
+        Surface_point::face(best, best_b[0], best_b[1], best_b[2]));
+    return true;
+  }
+};
+
+} // namespace internal
+} // namespace Compatible_intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_PATCH_REPAIR_H
