@@ -5,21 +5,24 @@
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_PATCH_REPAIR_H
 
 // Repair of the vertex images inside the incompatible patches that a failed CIT construction
-// leaves (issue 18, part 2): the images of the vertices inside a patch are replaced by those of
-// a map that is bijective by construction, and the rest of the map is left untouched.
+// leaves (issue 18, part 2): the images of the vertices inside a patch's region are replaced by
+// those of a map that is bijective by construction, and the rest of the map is left untouched.
 //
-// A patch pair (P_A, P_B) is bounded by compatible edges: the same cycle of vertices on both
-// sides, around the same vertices. Each side's patch, a triangulated disk, is embedded in the
-// unit disk by a Tutte embedding with mean-value weights (Floater 2003) from its intrinsic
-// lengths and angles, the boundary cycle on the circle at the same parameters on both sides
-// (the mean of the two sides' relative boundary lengths). phi_A and phi_B are then bijections
-// onto the disk (convex boundary, positive weights; every embedded face is checked with the
-// layout kernel's orientation predicate), and psi = phi_B^-1 o phi_A is a bijection of the two
-// patches that is the identity on their common boundary. The new image of every vertex inside
-// the patch is its image under psi (A's vertices) or psi^-1 (B's vertices). A CIT is then built
-// again from the repaired images (Compatible_intrinsic_triangulation_3::initialize()): where
-// the old images sheared the patch beyond what flips and merges can resolve, the repaired ones
-// follow two embeddings that each respect their own side's triangulation.
+// Regions: each patch of side A, grown by a number of rings of faces, with the faces across its
+// incompatible border edges and its holes added until one loop of compatible edges bounds it;
+// overlapping regions are merged. Side B's region is bounded by the partners of that loop: the
+// same cycle of vertices. Each region, a triangulated disk, is embedded in the unit disk by a
+// Tutte embedding with mean-value weights (Floater 2003) from its intrinsic lengths and angles
+// (uniform weights if those fail), the boundary cycle on the circle at the same parameters on
+// both sides (the mean of the two sides' relative boundary lengths), anchors inside fixed at the
+// same point. phi_A and phi_B are then bijections onto the disk (convex boundary, positive
+// weights; every embedded face is checked with the layout kernel's orientation predicate), and
+// psi = phi_B^-1 o phi_A is a bijection of the two regions that is the identity on their common
+// boundary. The new image of every input vertex inside is its image under psi (A's vertices) or
+// psi^-1 (B's vertices). A CIT is then built again from the repaired images
+// (Compatible_intrinsic_triangulation_3::initialize_from_points()). This resolves shear that
+// flips and merges cannot; it does not spread a protrusion of one surface that the images crowd
+// into a spot of the other (a Tutte embedding of the region shrinks the protrusion again).
 
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
 
@@ -30,7 +33,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -39,16 +41,16 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-/// counters of one call of `repair_patch_images()`
+/// counters of one call of `Patch_repair::repair()`
 struct Patch_repair_counts
 {
   int patches = 0;  ///< incompatible patch pairs found
   int repaired = 0; ///< patch pairs whose interior images were replaced
   int images = 0;   ///< vertex images replaced
   // patch pairs left alone, by reason
-  int not_grown = 0;    ///< growing reached another incompatible patch
+  int not_grown = 0;    ///< no region: half of the surface, or not bounded by one loop
   int not_disks = 0;    ///< a side is not a disk, or has no vertex inside
-  int not_matching = 0; ///< boundaries or inside vertices differ, or an anchor is inside
+  int not_matching = 0; ///< the vertex cycles or the vertices inside do not correspond
   int not_embedded = 0; ///< a Tutte embedding has a face that is not counterclockwise
   int not_located = 0;  ///< an embedded vertex is not inside the other side's embedding
 };
@@ -65,10 +67,9 @@ public:
     : c(core) {}
 
   /// replaces, in `images` (per side, the images of its input vertices on the other input
-  /// mesh), the images of the vertices inside every incompatible patch pair of the core (each
-  /// patch first grown by `rings` rings of compatible faces); patches that are not disks, whose
-  /// boundaries do not correspond, that hold an anchor inside or whose embedding is not valid
-  /// are left alone
+  /// mesh), the images of the vertices inside the region of every incompatible patch of the
+  /// core (grown by `rings` rings of faces); regions that are not disks, whose boundaries or
+  /// vertices inside do not correspond or whose embeddings are not valid are left alone
   Patch_repair_counts repair(std::array<std::vector<Surface_point>, 2>& images, int rings) const {
     Patch_repair_counts counts;
     const std::vector<std::pair<Patch, Patch>> pairs = c.extract_patches(false);
