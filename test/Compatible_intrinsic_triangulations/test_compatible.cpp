@@ -9,6 +9,20 @@ using namespace cit_test;
 
 namespace {
 
+/// moves every image of `img` to a random point of its face (weights uniform in [0.01, 1],
+/// normalized): the two maps of a pair then contradict each other locally
+void scramble_in_faces(const Mesh& m,
+                       Mesh::Property_map<Mesh::Vertex_index, Cit::Face_location>& img,
+                       unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.01, 1);
+  for(auto v : vertices(m)) {
+    std::array<double, 3> w{{u(gen), u(gen), u(gen)}};
+    const double s = w[0] + w[1] + w[2];
+    img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
+  }
+}
+
 /// the location of vertex v of mesh m as an exact vertex point of one of its faces
 Cit::Face_location vertex_location(const Mesh& m, Mesh::Vertex_index v) {
   const auto f = face(halfedge(v, m), m);
@@ -260,13 +274,7 @@ TEST_CASE("a failed CIT describes what is left", "[compatible]") {
   CIT::Demo_pair_options o;
   o.target_faces = 2000;
   CIT::make_demo_pair_genus1(a, b, a_img, b_img, o);
-  std::mt19937 gen(1);
-  std::uniform_real_distribution<double> u(0.01, 1);
-  for(auto v : vertices(a)) {
-    std::array<double, 3> w{{u(gen), u(gen), u(gen)}};
-    const double s = w[0] + w[1] + w[2];
-    a_img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
-  }
+  scramble_in_faces(a, a_img, 1);
   Cit cit(a, b);
   const CIT::Error_code ec = cit.initialize(a_img, b_img);
   if(ec == CIT::OK) {
@@ -408,13 +416,7 @@ TEST_CASE("all repair stages keep both triangulations and the correspondence con
     for(unsigned seed : {1u, 2u, 3u}) {
       Pair p;
       make_generated_pair(p, 3000, genus);
-      std::mt19937 gen(seed);
-      std::uniform_real_distribution<double> u(0.01, 1);
-      for(auto v : vertices(p.a)) {
-        std::array<double, 3> w{{u(gen), u(gen), u(gen)}};
-        const double s = w[0] + w[1] + w[2];
-        p.a_img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
-      }
+      scramble_in_faces(p.a, p.a_img, seed);
       Cit cit(p.a, p.b);
       const CIT::Error_code ec = cit.initialize(p.a_img, p.b_img);
       INFO("genus " << genus << " seed " << seed << ": " << cit.message());
@@ -561,13 +563,7 @@ TEST_CASE("patch repair builds CITs where flips and merges leave incompatible pa
     for(unsigned seed : {1u, 2u, 3u, 4u}) {
       Pair p;
       make_generated_pair(p, 3000, genus);
-      std::mt19937 gen(seed);
-      std::uniform_real_distribution<double> u(0.01, 1);
-      for(auto v : vertices(p.a)) {
-        std::array<double, 3> w{{u(gen), u(gen), u(gen)}};
-        const double s = w[0] + w[1] + w[2];
-        p.a_img[v].second = {{w[0] / s, w[1] / s, w[2] / s}};
-      }
+      scramble_in_faces(p.a, p.a_img, seed);
       CIT::Initialization_options plain;
       plain.patch_repair_rounds = 0;
       Cit reference(p.a, p.b);

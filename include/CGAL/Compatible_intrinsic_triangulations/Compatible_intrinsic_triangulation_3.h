@@ -64,8 +64,8 @@ struct Initialization_options
   /// rounds of patch repair when incompatible patches remain: the images of the vertices inside
   /// each patch are replaced by those of a bijection between the two sides' patches (two Tutte
   /// embeddings of the patches onto one disk, their common boundary fixed), the rest of the map
-  /// untouched, and the CIT is built again; round k grows the patches by k rings of compatible
-  /// faces. 0: fail as the reference does. The optimizer's trial builds never repair.
+  /// untouched, and the CIT is built again; round k grows the patches by k rings of faces. 0: fail
+  /// as the reference does. The optimizer's trial builds never repair.
   int patch_repair_rounds = 4;
 };
 
@@ -203,7 +203,7 @@ public:
   /// `initialize()` from the images as surface points of the other input mesh (index-based).
   /// While incompatible patches remain, the images inside them are repaired (see
   /// `Initialization_options::patch_repair_rounds`) and the CIT is built again from the repaired
-  /// images, which `vertex_image()` then returns.
+  /// images, which `built_image()` then returns.
   Error_code initialize_from_points(const std::array<std::vector<Surface_point>, 2>& images,
                                     const Initialization_options& options) {
     const auto t_start = std::chrono::steady_clock::now();

@@ -260,20 +260,32 @@ private:
   }
 
   // ------------------------------------------------------------------ one patch pair
+  /// the input vertex of `side` that the vertex with id x stands for (itself, or its part of a
+  /// merged pair), or -1 if it is an input vertex of the other side only
+  int input_index(int side, Vertex_id x) const {
+    if(c.is_merged_id(x))
+      return side == 0 ? c.decode_merged(x).first : c.decode_merged(x).second;
+    const Vertex_id nA = c.n[0];
+    if(side == 0)
+      return x < nA ? int(x) : -1;
+    return x >= nA ? int(x - nA) : -1;
+  }
+
   int repair_pair(const Patch& PA,
                   const Patch& PB,
                   std::array<std::vector<Surface_point>, 2>& images,
                   std::unordered_set<Vertex_id>& done,
                   Patch_repair_counts& counts) const {
-    if(!is_disk(PA) || !is_disk(PB) || PA.interior_vertices.empty()) {
-      ++counts.not_disks;
+    auto reject = [](int& reason) {
+      ++reason;
       return 0;
-    }
-    ++counts.not_matching; // until the correspondence is checked
+    };
+    if(!is_disk(PA) || !is_disk(PB) || PA.interior_vertices.empty())
+      return reject(counts.not_disks);
     // the boundary cycles, as ids, must be the same up to rotation
     std::vector<int> loopA = PA.loops[0], loopB = PB.loops[0];
     if(loopA.size() != loopB.size())
-      return 0;
+      return reject(counts.not_matching);
     const std::size_t m = loopA.size();
     auto loop_id = [&](int side, int h) { return c.id[side][T(side).source(h)]; };
     std::size_t shift = m;
@@ -283,37 +295,29 @@ private:
         break;
       }
     if(shift == m)
-      return 0;
+      return reject(counts.not_matching);
     std::rotate(loopB.begin(), loopB.begin() + long(shift), loopB.end());
     for(std::size_t k = 0; k < m; ++k)
       if(loop_id(0, loopA[k]) != loop_id(1, loopB[k]))
-        return 0;
+        return reject(counts.not_matching);
     // the vertices inside. None may be repaired already. A vertex inside on one side only must
     // have an image that can move into the other side's patch: an input vertex of that first
     // side (alone, or merged with one of the other side). An anchor must be inside on both.
-    const Vertex_id nA = c.n[0], nAB = Vertex_id(c.n[0]) + c.n[1];
-    auto has_a = [&](Vertex_id x) { return x < nA || c.is_merged_id(x); };
-    auto has_b = [&](Vertex_id x) { return (x >= nA && x < nAB) || c.is_merged_id(x); };
-    std::unordered_set<Vertex_id> inA, inB, anchors;
-    for(int v : PA.interior_vertices) {
-      if(done.count(c.id[0][v]))
-        return 0;
-      inA.insert(c.id[0][v]);
-      if(c.is_anchor(0, v))
-        anchors.insert(c.id[0][v]);
-    }
-    for(int v : PB.interior_vertices) {
-      if(done.count(c.id[1][v]))
-        return 0;
-      inB.insert(c.id[1][v]);
-    }
-    for(Vertex_id x : inA)
-      if(!inB.count(x) && (!has_a(x) || anchors.count(x)))
-        return 0;
-    for(Vertex_id x : inB)
-      if(!inA.count(x) && (!has_b(x) || c.is_anchor(1, c.vertex_of[1].find(x)->second)))
-        return 0;
-    --counts.not_matching;
+    const Patch* P[2] = {&PA, &PB};
+    std::unordered_set<Vertex_id> inside[2], anchors;
+    for(int s = 0; s < 2; ++s)
+      for(int v : P[s]->interior_vertices) {
+        const Vertex_id x = c.id[s][v];
+        if(done.count(x))
+          return reject(counts.not_matching);
+        inside[s].insert(x);
+        if(c.is_anchor(s, v))
+          anchors.insert(x);
+      }
+    for(int s = 0; s < 2; ++s)
+      for(Vertex_id x : inside[s])
+        if(!inside[1 - s].count(x) && (input_index(s, x) < 0 || anchors.count(x)))
+          return reject(counts.not_matching);
     // the boundary parameters: the mean of both sides' relative lengths
     std::vector<double> param(m + 1, 0.0);
     {
@@ -323,45 +327,33 @@ private:
         sum[1] += T(1).length(loopB[k]);
       }
       if(!(sum[0] > 0) || !(sum[1] > 0))
-        return 0;
+        return reject(counts.not_embedded);
       for(std::size_t k = 0; k < m; ++k)
         param[k + 1] =
             param[k] + 0.5 * (T(0).length(loopA[k]) / sum[0] + T(1).length(loopB[k]) / sum[1]);
     }
-    std::unordered_map<int, Vec2> posA, posB;
-    if(!embed_both(PA, PB, loopA, loopB, param, anchors, posA, posB)) {
-      ++counts.not_embedded;
-      return 0;
-    }
-    ++counts.not_located; // until every vertex is located
+    std::unordered_map<int, Vec2> pos[2];
+    if(!embed_both(PA, PB, loopA, loopB, param, anchors, pos[0], pos[1]))
+      return reject(counts.not_embedded);
     // the new images: A's vertices through psi, B's through psi^-1 (anchors stay)
-    std::vector<std::pair<int, Surface_point>> newA, newB; // (input vertex, image)
-    for(int vA : PA.interior_vertices) {
-      const Vertex_id x = c.id[0][vA];
-      if(!has_a(x) || anchors.count(x))
-        continue;
-      Surface_point p;
-      if(!locate(PB, posB, posA.at(vA), p))
-        return 0;
-      newA.emplace_back(c.is_merged_id(x) ? c.decode_merged(x).first : int(x), p);
+    std::vector<std::pair<int, Surface_point>> moved[2]; // per side: (input vertex, image)
+    for(int s = 0; s < 2; ++s)
+      for(int v : P[s]->interior_vertices) {
+        const Vertex_id x = c.id[s][v];
+        const int i = input_index(s, x);
+        if(i < 0 || anchors.count(x))
+          continue;
+        Surface_point p;
+        if(!locate(*P[1 - s], pos[1 - s], pos[s].at(v), p))
+          return reject(counts.not_located);
+        moved[s].emplace_back(i, p);
+      }
+    for(int s = 0; s < 2; ++s) {
+      for(const auto& ip : moved[s])
+        images[s][ip.first] = ip.second;
+      done.insert(inside[s].begin(), inside[s].end());
     }
-    for(int vB : PB.interior_vertices) {
-      const Vertex_id x = c.id[1][vB];
-      if(!has_b(x) || anchors.count(x))
-        continue;
-      Surface_point p;
-      if(!locate(PA, posA, posB.at(vB), p))
-        return 0;
-      newB.emplace_back(c.is_merged_id(x) ? c.decode_merged(x).second : int(x - nA), p);
-    }
-    --counts.not_located;
-    for(const auto& ap : newA)
-      images[0][ap.first] = ap.second;
-    for(const auto& bp : newB)
-      images[1][bp.first] = bp.second;
-    done.insert(inA.begin(), inA.end());
-    done.insert(inB.begin(), inB.end());
-    return int(newA.size() + newB.size());
+    return int(moved[0].size() + moved[1].size());
   }
 
   /// both Tutte embeddings, with each anchor inside at the same position on both: one side
