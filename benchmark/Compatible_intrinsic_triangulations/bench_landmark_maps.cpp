@@ -5,19 +5,22 @@
 // {"benchmark": "landmark_maps", "results": [{"pair", "variant", "ok", "cones", "seconds",
 //  "tutte_energy": [A, B], "embedding_energy": [A, B], "min_area_ratio": [A, B],
 //  "matched_landmarks", "landmarks", "landmark_error_mean", "landmark_error_max",
-//  "chordal_map_energy", "distortion_stages", "area_weight", "cit_builds", "cit",
-//  "incompatible_edges", "cit_energy", "repair_rounds", "repaired_images", "cit_seconds"}, ...]}
+//  "chordal_map_energy", "distortion_stages", "distortion_stage_kept", "area_weight", "cit_builds",
+//  "cit", "incompatible_edges", "cit_energy", "repair_rounds", "repaired_images", "cit_seconds"},
+//  ...]}
 //
 // Variants: "tutte" (orbifold Tutte, no conductivity update), "reweighted" (the default
 // initialization), "low_distortion" (Orbifold_initialization_options::minimize_distortion with
-// every landmark matched: the CIT is built from each stage's images until one builds, as
-// initialize_from_landmarks() does; "seconds" includes those builds). `chordal_map_energy` is the
-// area-weighted symmetric Dirichlet energy of the maps from the faces of A to the triangles spanned
-// by their corners' images on B (the surfaces scaled to equal area): an estimate of the map's
-// energy that needs no CIT.
+// every landmark matched: the CIT is built from each stage's images until one builds without
+// the patch repair, and the stage of lowest CIT energy is kept, as initialize_from_landmarks()
+// does; "seconds" includes those builds), "symmetric_dirichlet" (the same with the symmetric
+// Dirichlet energy in one stage, distortion_area_weights empty). `chordal_map_energy` is the
+// area-weighted symmetric Dirichlet energy of the maps from the faces of A to the triangles
+// spanned by their corners' images on B (the surfaces scaled to equal area): an estimate of the
+// map's energy that needs no CIT.
 //
 // Usage: bench_landmark_maps [--data-dir DIR] [--models 381,382,383,384,385]
-//                            [--variants tutte,reweighted,low_distortion]
+//                            [--variants tutte,reweighted,low_distortion,symmetric_dirichlet]
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
@@ -29,6 +32,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -157,8 +161,16 @@ int main(int argc, char** argv) {
           o.max_reweighting_iterations = 0;
         else if(variant == "low_distortion")
           o.minimize_distortion = true;
+        else if(variant == "symmetric_dirichlet") {
+          o.minimize_distortion = true;
+          o.distortion_area_weights.clear();
+        } else if(variant != "reweighted") {
+          std::cerr << "unknown variant " << variant << "\n";
+          return 2;
+        }
         // the CIT is built from every set of images written (each stage of the distortion
-        // minimization, or the Tutte images); the first that builds is kept
+        // minimization, or the Tutte images), as initialize_from_landmarks() does: a build
+        // without the patch repair stops the minimization, the lowest CIT energy is kept
         Cit cit(a, b);
         CIT::Initialization_options io;
         io.fix_anchors = true;
@@ -171,11 +183,15 @@ int main(int argc, char** argv) {
           cit_seconds +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           ++builds;
-          return ec == CIT::OK;
+          CIT::Orbifold_stage_assessment verdict;
+          verdict.usable = ec == CIT::OK;
+          verdict.cost = verdict.usable ? cit.energy() : 0.;
+          verdict.stop = verdict.usable && cit.statistics().repaired_images == 0;
+          return verdict;
         };
         const CIT::Orbifold_initialization_result r = CIT::compute_orbifold_initial_images(
             a, b, landmarks[i], landmarks[j], ab, ba, o, get(CGAL::vertex_point, a),
-            get(CGAL::vertex_point, b), build);
+            get(CGAL::vertex_point, b), std::function<CIT::Orbifold_stage_assessment()>(build));
         std::ostringstream os;
         os << (first ? "\n" : ",\n") << "{\"pair\": \"" << models[i] << "-" << models[j]
            << "\", \"variant\": \"" << variant << "\", \"ok\": " << (r.ok ? "true" : "false");
@@ -195,6 +211,7 @@ int main(int argc, char** argv) {
              << ", \"landmark_error_max\": " << number(r.landmark_error_max)
              << ", \"chordal_map_energy\": " << number(chordal_map_energy(a, b, ab))
              << ", \"distortion_stages\": " << r.distortion_stages
+             << ", \"distortion_stage_kept\": " << r.distortion_stage_kept
              << ", \"area_weight\": " << number(r.distortion_area_weight)
              << ", \"cit_builds\": " << builds;
           os << ", \"cit\": \"" << (ec == CIT::OK ? "ok" : CIT::get_error_message(ec))

@@ -450,7 +450,8 @@ inputs (exactly one of the three forms):
   --initial-map KIND  with --landmarks-a/-b: tutte (default; the embeddings above) or
                       low-distortion (both embeddings then minimize a conformal distortion with
                       every landmark pulled onto its partner, from area-preserving to purely
-                      conformal, and the CIT is built from the first stage it builds from: all
+                      conformal; the CIT is built from each stage until one builds without
+                      the patch repair, and the stage of lowest CIT energy is kept: all
                       landmarks become anchors; slower, and the initial map is far more even)
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
@@ -1486,6 +1487,7 @@ Run_result run_pair(const Pair_inputs& in,
     ij["matched_landmarks"] = r.matched_landmarks;
     ij["distortion_iterations"] = r.distortion_iterations;
     ij["distortion_stages"] = r.distortion_stages;
+    ij["distortion_stage_kept"] = r.distortion_stage_kept;
     ij["distortion_area_weight"] = r.distortion_area_weight;
     if(!r.ok) {
       timing["read"] = seconds_since(t);
@@ -1517,7 +1519,8 @@ Run_result run_pair(const Pair_inputs& in,
         std::cout << prefix << "low-distortion initial map: " << r.matched_landmarks
                   << " landmarks matched exactly, " << r.distortion_stages << " stage(s), "
                   << lr.cit_builds << " CIT build(s); "
-                  << (lr.ok() ? "built from the stage with area weight " + w.str()
+                  << (lr.ok() ? "built from stage " + std::to_string(r.distortion_stage_kept) +
+                                    " (area weight " + w.str() + ")"
                               : std::string("none built"))
                   << ", embedding energies " << fixed(r.embedding_energy[0], 3) << "/"
                   << fixed(r.embedding_energy[1], 3) << "\n";

@@ -546,6 +546,82 @@ TEST_CASE("seamless distortion minimizer: no flips, lower energy, exact links",
   CHECK(r0.links_snapped == 0);
 }
 
+TEST_CASE("distortion stages: the usable stage of lowest cost is the result",
+          "[orbifold][distortion]") {
+  Mesh a, b;
+  CIT::make_ellipsoid(a, 2, 1., 0.8, 0.6);
+  CIT::make_bumpy_sphere(b, 2, 0.15, 2.);
+  Image_map ab = a.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  Image_map ba = b.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  const std::vector<std::size_t> landmarks = {0, 3, 5, 8, 10};
+  CIT::Orbifold_initialization_options o;
+  o.minimize_distortion = true;
+  o.distortion_area_weights = {1e-1, 1e-2, 1e-3, 0.};
+  o.cones = {0, 1, 2, 3};
+  // each offer's images, and a verdict per stage
+  std::vector<std::vector<Face_location>> offered;
+  std::vector<CIT::Orbifold_stage_assessment> verdicts(4);
+  verdicts[0].usable = true;
+  verdicts[0].cost = 5;
+  verdicts[1].usable = true;
+  verdicts[1].cost = 3;
+  verdicts[2].usable = false;
+  verdicts[3].usable = true;
+  verdicts[3].cost = 4;
+  auto run = [&]() {
+    offered.clear();
+    return CIT::compute_orbifold_initial_images(
+        a, b, landmarks, landmarks, ab, ba, o, get(CGAL::vertex_point, a),
+        get(CGAL::vertex_point, b), std::function<CIT::Orbifold_stage_assessment()>([&]() {
+          std::vector<Face_location> images;
+          for(auto v : vertices(a))
+            images.push_back(ab[v]);
+          offered.push_back(images);
+          return verdicts[(std::min)(offered.size() - 1, verdicts.size() - 1)];
+        }));
+  };
+  auto maps_hold = [&](const std::vector<Face_location>& images) {
+    std::size_t i = 0;
+    for(auto v : vertices(a))
+      if(!(ab[v] == images[i++]))
+        return false;
+    return true;
+  };
+  // all stages run; stage 2 (cost 3) is kept, written again and offered once more
+  CIT::Orbifold_initialization_result r = run();
+  REQUIRE(r.ok);
+  CHECK(r.distortion_stages == 4);
+  CHECK(r.distortion_stage_kept == 2);
+  CHECK(r.distortion_area_weight == 1e-2);
+  REQUIRE(offered.size() == 5);
+  CHECK(maps_hold(offered[1]));
+  CHECK(offered[4] == offered[1]);
+  CHECK(!(offered[1] == offered[3])); // the stages do move the images
+  // a stop ends the minimization; the stage kept is then the last offered: no second offer
+  verdicts[1].stop = true;
+  r = run();
+  CHECK(r.distortion_stages == 2);
+  CHECK(r.distortion_stage_kept == 2);
+  CHECK(offered.size() == 2);
+  CHECK(maps_hold(offered[1]));
+  // nothing usable: the last stage is the result
+  for(auto& v : verdicts)
+    v = CIT::Orbifold_stage_assessment();
+  r = run();
+  CHECK(r.distortion_stages == 4);
+  CHECK(r.distortion_stage_kept == 4);
+  CHECK(offered.size() == 4);
+  CHECK(maps_hold(offered[3]));
+  // the test of a bool: the first stage accepted
+  std::size_t calls = 0;
+  r = CIT::compute_orbifold_initial_images(a, b, landmarks, landmarks, ab, ba, o,
+                                           get(CGAL::vertex_point, a), get(CGAL::vertex_point, b),
+                                           std::function<bool()>([&]() { return ++calls == 3; }));
+  CHECK(calls == 3);
+  CHECK(r.distortion_stage_kept == 3);
+  CHECK(r.distortion_area_weight == 1e-3);
+}
+
 TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
           "[orbifold][distortion][shrec]") {
   Shrec a, b;
@@ -662,13 +738,17 @@ TEST_CASE("SHREC pair: CIT from the low-distortion images, every landmark an anc
   const CIT::Orbifold_initialization_result& r = lr.orbifold;
   INFO(r.message << " / " << cit.message());
   REQUIRE(lr.ok());
-  std::cout << "low-distortion CIT 384-381: " << r.distortion_stages << " stages (area weight "
-            << r.distortion_area_weight << "), " << lr.cit_builds << " builds, energy "
-            << cit.energy() << ", matched " << r.matched_landmarks << ", " << lr.seconds << " s\n";
+  std::cout << "low-distortion CIT 384-381: " << r.distortion_stages << " stages (kept "
+            << r.distortion_stage_kept << ", area weight " << r.distortion_area_weight << "), "
+            << lr.cit_builds << " builds, energy " << cit.energy() << ", matched "
+            << r.matched_landmarks << ", " << lr.seconds << " s\n";
   // one build per stage, the stages in order of decreasing weight, stopped at the first CIT
-  CHECK(lr.cit_builds == r.distortion_stages);
-  REQUIRE(r.distortion_stages >= 1);
-  CHECK(r.distortion_area_weight == o.distortion_area_weights[r.distortion_stages - 1]);
+  // built without the repair; the stage of lowest energy built again unless it is the last
+  REQUIRE(r.distortion_stage_kept >= 1);
+  CHECK(r.distortion_stage_kept <= r.distortion_stages);
+  CHECK(lr.cit_builds ==
+        r.distortion_stages + (r.distortion_stage_kept < r.distortion_stages ? 1 : 0));
+  CHECK(r.distortion_area_weight == o.distortion_area_weights[r.distortion_stage_kept - 1]);
   CHECK(r.matched_landmarks == a.landmarks.size());
   CHECK(r.landmark_error_max <= 1e-9);
   for(int s = 0; s < 2; ++s) {

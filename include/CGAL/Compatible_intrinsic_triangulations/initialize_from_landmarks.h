@@ -53,8 +53,16 @@ struct Landmark_initialization_result
 /// `Orbifold_initialization_options::fallback_reweighting_target_area_ratios` in turn, then,
 /// when the cones were chosen automatically, with the next cone subsets in order of preference
 /// (`Orbifold_initialization_result::cone_subsets_by_preference`), each with the reweighting
-/// targets again. The search stops at the first CIT built; the image maps then hold the images
-/// it was built from.
+/// targets again (with `Orbifold_initialization_options::minimize_distortion`, the cone subsets
+/// only: the minimization starts from the Tutte embedding of the first target, the least uneven
+/// one). The search stops at the first set of images from which a CIT builds; the image maps
+/// then hold the images it was built from.
+///
+/// With `Orbifold_initialization_options::minimize_distortion`, the CIT is built from the images
+/// of each stage of the minimization. The first stage from which it builds without the patch
+/// repair (`Initialization_options::patch_repair_rounds`) ends the minimization, and of the
+/// stages that built, the one whose CIT has the lowest energy is the result (its CIT is built
+/// again if it is not the last).
 ///
 /// \tparam Cit a `Compatible_intrinsic_triangulation_3` constructed on `a` and `b`
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
@@ -82,13 +90,19 @@ initialize_from_landmarks(Cit& cit,
   const auto t0 = Clock::now();
   Landmark_initialization_result result;
   // the CIT is built from every set of images written (each stage of the distortion
-  // minimization, or the Tutte images), and the first that builds is kept
+  // minimization, or the Tutte images). A stage from which it builds without the patch repair
+  // ends the minimization; of the stages that build, the one of lowest energy is kept (a
+  // repaired build can be far more uneven than a later stage's)
   bool built = false;
   auto build = [&]() {
     ++result.cit_builds;
     result.cit_status = cit.initialize(a_to_b, b_to_a, init);
     built = result.cit_status == OK;
-    return built;
+    Orbifold_stage_assessment verdict;
+    verdict.usable = built;
+    verdict.cost = built ? cit.energy() : 0.;
+    verdict.stop = built && cit.statistics().repaired_images == 0;
+    return verdict;
   };
   auto images = [&](const Orbifold_initialization_options& o) {
     return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o,
@@ -110,9 +124,13 @@ initialize_from_landmarks(Cit& cit,
     for(const auto& s : first.cone_subsets_by_preference)
       if(s != first.cones)
         subsets.push_back(s);
+  // the fallback targets stop the conductivity updates earlier, which gives more uneven Tutte
+  // images; the distortion minimization starts from the Tutte embedding and only needs it free
+  // of collapsed triangles, which the default target gives first: no fallback then
   std::vector<double> targets(1, options.reweighting_target_area_ratio);
-  for(double t : options.fallback_reweighting_target_area_ratios)
-    targets.push_back(t);
+  if(!options.minimize_distortion)
+    for(double t : options.fallback_reweighting_target_area_ratios)
+      targets.push_back(t);
   for(std::size_t k = 0; k < subsets.size(); ++k) {
     for(std::size_t j = 0; j < targets.size(); ++j) {
       if(k > 0 || j > 0) {

@@ -82,7 +82,9 @@ struct Orbifold_initialization_options
   /// (0: the updates stop as soon as no triangle is collapsed). The conductivity updates lower
   /// the distortion of each embedding, but where a protrusion stays shrunk in one embedding and
   /// is enlarged in the other, the map between them can get too uneven for the CIT construction;
-  /// fewer updates can then give a map from which it succeeds (SHREC 381 and 385).
+  /// fewer updates can then give a map from which it succeeds (SHREC 381 and 385). Not used with
+  /// `minimize_distortion`, whose minimization starts from the Tutte embedding of the first
+  /// target.
   std::vector<double> fallback_reweighting_target_area_ratios = {0.};
   /// start from the orbifold Tutte embeddings and lower their distortion: the symmetric
   /// Dirichlet energy of both embeddings is minimized by Newton steps that never flip or
@@ -101,8 +103,9 @@ struct Orbifold_initialization_options
   /// for each weight \f$w\f$ of the list in turn, each stage starting from the previous one.
   /// A CIT is built most easily from a map that preserves angles (the intrinsic Delaunay
   /// triangulations of corresponding points then agree), and a map that also preserves areas has
-  /// a lower energy: `initialize_from_landmarks()` keeps the first stage (largest weight) from
-  /// which the CIT builds. Without a CIT to test, the images of the last stage are the result.
+  /// a lower energy: `initialize_from_landmarks()` builds the CIT from each stage until one
+  /// builds without the patch repair, and keeps the stage whose CIT has the lowest energy.
+  /// Without a CIT to test, the images of the last stage are the result.
   std::vector<double> distortion_area_weights = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 0.};
   /// largest number of Newton iterations of the distortion minimization before the landmarks
   /// are pulled together (each penalty stage then has at most a fifth of it)
@@ -182,13 +185,29 @@ struct Orbifold_initialization_result
   /// stages of the distortion minimization run (see
   /// `Orbifold_initialization_options::distortion_area_weights`)
   std::size_t distortion_stages = 0;
-  /// the area weight of the last stage run (negative: the symmetric Dirichlet energy)
+  /// the stage whose images are the result (1 for the first; 0 without the minimization)
+  std::size_t distortion_stage_kept = 0;
+  /// the area weight of the stage kept (negative: the symmetric Dirichlet energy)
   double distortion_area_weight = -1;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
 
   /// returns `ok`
   explicit operator bool() const { return ok; }
+};
+
+/// \ingroup PkgCITRef
+/// what the caller of `compute_orbifold_initial_images()` says about a set of images offered to
+/// it (each stage of the distortion minimization, or the Tutte images).
+struct Orbifold_stage_assessment
+{
+  /// the images can be used (for example: a CIT builds from them)
+  bool usable = false;
+  /// among usable images, lower is better (for example: the energy of the CIT built from them);
+  /// of equal costs the earlier stage is kept
+  double cost = 0;
+  /// offer no later stage: the minimization stops here
+  bool stop = false;
 };
 
 /// \ingroup PkgCITRef
@@ -1322,11 +1341,14 @@ inline void landmark_errors(const Plain_mesh (&pm)[2],
 /// \param a_to_b, b_to_a receive the images; unchanged on failure
 /// \param options orbifold type, weights, cones, tolerances
 /// \param vpm_a, vpm_b the vertex point maps
-/// \param accept if not empty, called each time images are written into the maps (after each
+/// \param assess if not empty, called each time images are written into the maps (after each
 ///   stage of the distortion minimization, see
-///   `Orbifold_initialization_options::distortion_area_weights`, or once for the Tutte images);
-///   returning `true` stops the minimization there, with those images in the maps and the
-///   result's figures theirs (`initialize_from_landmarks()` builds the CIT in it)
+///   `Orbifold_initialization_options::distortion_area_weights`, or once for the Tutte images).
+///   The result is the usable stage of lowest cost (`initialize_from_landmarks()` builds the CIT
+///   from each stage and uses its energy as the cost); without a usable stage, the last one. The
+///   minimization stops at a stage assessed with `stop`. If the stage kept is not the last one
+///   offered, its images are written into the maps again and offered once more, so that a
+///   caller's state built from the offered images (the CIT) is that of the result
 ///
 /// \returns the outcome, the cones used and the quality figures
 template <class TriangleMesh, class ImageMapA, class ImageMapB, class VPMA, class VPMB>
@@ -1340,7 +1362,7 @@ compute_orbifold_initial_images(const TriangleMesh& a,
                                 const Orbifold_initialization_options& options,
                                 VPMA vpm_a,
                                 VPMB vpm_b,
-                                const std::function<bool()>& accept = {}) {
+                                const std::function<Orbifold_stage_assessment()>& assess = {}) {
   namespace O = internal::Orbifold;
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
@@ -1582,21 +1604,46 @@ compute_orbifold_initial_images(const TriangleMesh& a,
     r.tutte_energy[std::size_t(s)] = r.embedding_energy[std::size_t(s)] =
         std::numeric_limits<double>::infinity();
   r.matched_landmarks = best.cones.size();
-  bool accepted = false;
+  // the usable stage of lowest cost: its images and figures
+  bool have_kept = false, kept_is_last = false;
+  double kept_cost = 0;
+  Orbifold_initialization_result kept;
+  std::vector<std::pair<int, std::array<double, 3>>> kept_images[2];
+  auto offer = [&]() {
+    publish();
+    const Orbifold_stage_assessment verdict = assess ? assess() : Orbifold_stage_assessment();
+    kept_is_last = false;
+    if(verdict.usable && (!have_kept || verdict.cost < kept_cost)) {
+      have_kept = kept_is_last = true;
+      kept_cost = verdict.cost;
+      kept = r;
+      for(int s = 0; s < 2; ++s)
+        kept_images[s] = best.images[s];
+    }
+    return verdict.stop;
+  };
   const std::string error = O::minimize_distortion(
       pm, lm, options, best, r.tutte_energy, r.embedding_energy, r.distortion_iterations,
       r.matched_landmarks, r.distortion_area_weight, [&]() {
-        ++r.distortion_stages;
-        publish();
-        accepted = accept && accept();
-        return accepted;
+        r.distortion_stage_kept = ++r.distortion_stages;
+        return offer();
       });
   if(!error.empty() && options.minimize_distortion)
     r.message = "the distortion was not lowered: " + error;
-  if(r.distortion_stages == 0) { // the Tutte images
-    publish();
-    if(accept)
-      accept();
+  if(r.distortion_stages == 0) // the Tutte images
+    offer();
+  else if(have_kept && !kept_is_last) {
+    const std::size_t stages = r.distortion_stages, iterations = r.distortion_iterations;
+    const std::string message = r.message;
+    for(int s = 0; s < 2; ++s)
+      best.images[s] = std::move(kept_images[s]);
+    publish(); // the images into the maps; the figures are those of the stage kept:
+    r = kept;
+    r.distortion_stages = stages;
+    r.distortion_iterations = iterations;
+    r.message = message;
+    if(assess)
+      assess();
   }
   r.ok = true;
   r.status = ORBIFOLD_OK;
@@ -1617,6 +1664,31 @@ Orbifold_initialization_result compute_orbifold_initial_images(
     const Orbifold_initialization_options& options = Orbifold_initialization_options()) {
   return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, options,
                                          get(CGAL::vertex_point, a), get(CGAL::vertex_point, b));
+}
+
+/// \ingroup PkgCITRef
+/// calls `compute_orbifold_initial_images()` with a test that accepts or refuses each stage's
+/// images: the first stage for which `accept` returns `true` is the result (the minimization
+/// stops there), else the last stage.
+template <class TriangleMesh, class ImageMapA, class ImageMapB, class VPMA, class VPMB>
+Orbifold_initialization_result
+compute_orbifold_initial_images(const TriangleMesh& a,
+                                const TriangleMesh& b,
+                                const std::vector<std::size_t>& landmarks_a,
+                                const std::vector<std::size_t>& landmarks_b,
+                                ImageMapA a_to_b,
+                                ImageMapB b_to_a,
+                                const Orbifold_initialization_options& options,
+                                VPMA vpm_a,
+                                VPMB vpm_b,
+                                const std::function<bool()>& accept) {
+  return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, options,
+                                         vpm_a, vpm_b,
+                                         std::function<Orbifold_stage_assessment()>([&accept]() {
+                                           Orbifold_stage_assessment verdict;
+                                           verdict.usable = verdict.stop = accept && accept();
+                                           return verdict;
+                                         }));
 }
 
 } // namespace Compatible_intrinsic_triangulations

@@ -857,9 +857,17 @@ private:
 
   // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible). If
   // no CIT builds from those images, they move inside the current CIT instead
-  // (incremental_trials); with `allow_partial`, images that cannot reach their targets there
-  // stay behind (a partial step, still feasible)
-  double trial(Search& w, const Images& x, double s, bool allow_partial = false) const {
+  // (incremental_trials), or inside `base` if given (a CIT of images near them); with
+  // `allow_partial`, images that cannot reach their targets there stay behind (a partial step,
+  // still feasible, and `*partial` is set)
+  double trial(Search& w,
+               const Images& x,
+               double s,
+               bool allow_partial = false,
+               const Cit* base = nullptr,
+               bool* partial = nullptr) const {
+    if(partial)
+      *partial = false;
     // a slot for the build, and a second one if free (the build then processes the two models
     // at once where it can: the result is the same)
     const Slot_holder slot(w.slots, !w.one_slot);
@@ -882,12 +890,15 @@ private:
       // onto input edges: the snap makes images written and read back build the same CIT,
       // which a CIT reached this way need not be anyway, and an image snapped onto an edge of
       // its vertex's star could not move there
-      *w.trial = m_cit;
+      *w.trial = base ? *base : m_cit;
       int held = 0;
       if(w.trial->relocate_images_from_points(moved, &held) == OK && (held == 0 || allow_partial)) {
         ++w.incremental;
-        if(held > 0)
+        if(held > 0) {
           ++w.partial;
+          if(partial)
+            *partial = true;
+        }
         return w.trial->energy();
       }
     }
@@ -936,9 +947,11 @@ private:
     const double factor = m_set.max_step_factor;
     const double dnorm = w.d.norm();
     double s = w.smax;
-    double E = trial(w, x, s);
+    // the first trial is also the first of the downward search: a partial step ends it
+    bool partial = false;
+    double E = trial(w, x, s, true, nullptr, &partial);
     int budget = m_set.max_line_search_trials;
-    if(!std::isfinite(E)) { // down to the largest feasible step
+    if(!std::isfinite(E) || partial) { // down to the largest feasible step
       while(--budget > 0 && !std::isfinite(E)) {
         s /= factor;
         if(s * dnorm < 1e-30)
@@ -1280,7 +1293,9 @@ private:
         return;
       const double m = max_tangent_length(w.d);
       const double s = reference.s;
-      const double E = trial(w, x, s);
+      // the reference's CIT has images near these: where none builds from them, they move
+      // inside it (a short move, unlike one from the current CIT)
+      const double E = trial(w, x, s, false, reference.kept.get());
       if(armijo(w, E0, s, E)) {
         keep(w);
         w.s = s;
