@@ -452,7 +452,8 @@ inputs (exactly one of the three forms):
                       every landmark pulled onto its partner, from area-preserving to purely
                       conformal; the CIT is built from each stage until one builds without
                       the patch repair, and the stage of lowest CIT energy is kept: all
-                      landmarks become anchors; slower, and the initial map is far more even)
+                      landmarks become anchors; slower, and the initial map is far more even;
+                      if no stage of any cone subset builds, the tutte images are used)
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
                       plus DIR/AtoB.txt and DIR/BtoA.txt
@@ -1465,6 +1466,8 @@ Run_result run_pair(const Pair_inputs& in,
     ij["reweighting_fallbacks"] = lr.reweighting_fallbacks; // images with fewer updates
     ij["reweighting_target_area_ratio"] = lr.reweighting_target_area_ratio; // of the images used
     ij["cit_builds"] = lr.cit_builds; // probe builds, until one succeeded
+    // low-distortion: no stage built, the Tutte images were used
+    ij["distortion_minimization_abandoned"] = lr.distortion_minimization_abandoned;
     ij["total_seconds"] = lr.seconds; // all image computations and probe builds
     ij["flipped_triangles"]["a"] = r.flipped_triangles[0];
     ij["flipped_triangles"]["b"] = r.flipped_triangles[1];
@@ -1513,7 +1516,14 @@ Run_result run_pair(const Pair_inputs& in,
                 << "/" << r.reweighting_iterations[1] << "), landmark error mean "
                 << fixed(r.landmark_error_mean, 4) << " max " << fixed(r.landmark_error_max, 4)
                 << ", " << fixed(r.seconds, 2) << " s\n";
-      if(opt.low_distortion_initial_map) {
+      if(opt.low_distortion_initial_map && lr.distortion_minimization_abandoned) {
+        std::cout << prefix
+                  << "low-distortion initial map: no stage of any cone subset built a CIT; the "
+                     "orbifold Tutte images were computed instead ("
+                  << lr.cit_builds << " CIT builds in all): "
+                  << (lr.ok() ? std::string("built") : std::string("none built")) << ", "
+                  << fixed(lr.seconds, 2) << " s in all\n";
+      } else if(opt.low_distortion_initial_map) {
         std::ostringstream w;
         w << r.distortion_area_weight;
         std::cout << prefix << "low-distortion initial map: " << r.matched_landmarks

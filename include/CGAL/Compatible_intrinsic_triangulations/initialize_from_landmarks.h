@@ -37,6 +37,10 @@ struct Landmark_initialization_result
   std::size_t reweighting_fallbacks = 0;
   /// the `reweighting_target_area_ratio` of the images left in the image maps
   double reweighting_target_area_ratio = 0;
+  /// with `Orbifold_initialization_options::minimize_distortion`: no stage of any cone subset
+  /// gave a CIT, and the images were computed again without the minimization (the orbifold
+  /// Tutte images, with their own fallbacks)
+  bool distortion_minimization_abandoned = false;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
   /// returns `true` if the images were computed and the CIT was built from them
@@ -59,10 +63,12 @@ struct Landmark_initialization_result
 /// then hold the images it was built from.
 ///
 /// With `Orbifold_initialization_options::minimize_distortion`, the CIT is built from the images
-/// of each stage of the minimization. The first stage from which it builds without the patch
-/// repair (`Initialization_options::patch_repair_rounds`) ends the minimization, and of the
-/// stages that built, the one whose CIT has the lowest energy is the result (its CIT is built
-/// again if it is not the last).
+/// of each stage of the minimization; if no stage of any cone subset gives a CIT, the whole
+/// search is run again without the minimization (`distortion_minimization_abandoned`). The first
+/// stage from which it builds without the patch repair
+/// (`Initialization_options::patch_repair_rounds`) ends the minimization, and of the stages that
+/// built, the one whose CIT has the lowest energy is the result (its CIT is built again if it is
+/// not the last).
 ///
 /// \tparam Cit a `Compatible_intrinsic_triangulation_3` constructed on `a` and `b`
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
@@ -153,6 +159,21 @@ initialize_from_landmarks(Cit& cit,
     }
     if(k + 1 < subsets.size())
       ++result.cone_retries;
+  }
+  if(options.minimize_distortion) {
+    // no stage built: the Tutte images (more uneven, but a CIT that the optimizer can start from
+    // is better than none)
+    Orbifold_initialization_options o = options;
+    o.minimize_distortion = false;
+    const std::size_t builds = result.cit_builds, retries = result.cone_retries;
+    const Orbifold_initialization_result minimized = result.orbifold;
+    result =
+        initialize_from_landmarks(cit, a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, init);
+    if(!result.orbifold.ok) // the maps keep the last minimized images
+      result.orbifold = minimized;
+    result.distortion_minimization_abandoned = true;
+    result.cit_builds += builds;
+    result.cone_retries += retries;
   }
   return finish();
 }
