@@ -105,8 +105,11 @@ struct Orbifold_initialization_options
   /// triangulations of corresponding points then agree), and a map that also preserves areas has
   /// a lower energy: `initialize_from_landmarks()` builds the CIT from each stage until one
   /// builds without the patch repair, and keeps the stage whose CIT has the lowest energy.
-  /// Without a CIT to test, the images of the last stage are the result.
-  std::vector<double> distortion_area_weights = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 0.};
+  /// Without a CIT to test, the images of the last stage are the result. No stage with
+  /// \f$w = 0\f$ by default: MIPS alone lets a shrunk protrusion shrink further (it differs from
+  /// \f$w = 10^{-6}\f$ only where areas are distorted by \f$10^3\f$ and more), and it was
+  /// measured to be by far the slowest stage.
+  std::vector<double> distortion_area_weights = {1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
   /// largest number of Newton iterations of the distortion minimization before the landmarks
   /// are pulled together (each penalty stage then has at most a fifth of it)
   std::size_t max_distortion_iterations = 300;

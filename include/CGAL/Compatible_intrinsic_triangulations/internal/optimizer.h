@@ -857,14 +857,12 @@ private:
 
   // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible). If
   // no CIT builds from those images, they move inside the current CIT instead
-  // (incremental_trials), or inside `base` if given (a CIT of images near them); with
-  // `allow_partial`, images that cannot reach their targets there stay behind (a partial step,
-  // still feasible, and `*partial` is set)
+  // (incremental_trials); with `allow_partial`, images that cannot reach their targets there
+  // stay behind (a partial step, still feasible, and `*partial` is set)
   double trial(Search& w,
                const Images& x,
                double s,
                bool allow_partial = false,
-               const Cit* base = nullptr,
                bool* partial = nullptr) const {
     if(partial)
       *partial = false;
@@ -890,7 +888,7 @@ private:
       // onto input edges: the snap makes images written and read back build the same CIT,
       // which a CIT reached this way need not be anyway, and an image snapped onto an edge of
       // its vertex's star could not move there
-      *w.trial = base ? *base : m_cit;
+      *w.trial = m_cit;
       int held = 0;
       if(w.trial->relocate_images_from_points(moved, &held) == OK && (held == 0 || allow_partial)) {
         ++w.incremental;
@@ -949,7 +947,7 @@ private:
     double s = w.smax;
     // the first trial is also the first of the downward search: a partial step ends it
     bool partial = false;
-    double E = trial(w, x, s, true, nullptr, &partial);
+    double E = trial(w, x, s, true, &partial);
     int budget = m_set.max_line_search_trials;
     if(!std::isfinite(E) || partial) { // down to the largest feasible step
       while(--budget > 0 && !std::isfinite(E)) {
@@ -1293,9 +1291,7 @@ private:
         return;
       const double m = max_tangent_length(w.d);
       const double s = reference.s;
-      // the reference's CIT has images near these: where none builds from them, they move
-      // inside it (a short move, unlike one from the current CIT)
-      const double E = trial(w, x, s, false, reference.kept.get());
+      const double E = trial(w, x, s);
       if(armijo(w, E0, s, E)) {
         keep(w);
         w.s = s;
