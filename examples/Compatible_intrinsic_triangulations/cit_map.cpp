@@ -449,7 +449,7 @@ inputs (exactly one of the three forms):
                       if no CIT builds from their images, the next subsets are tried)
   --initial-map KIND  with --landmarks-a/-b: tutte (default; the embeddings above) or
                       low-distortion (both embeddings then minimize a conformal distortion with
-                      every landmark pulled onto its partner, from area-preserving to purely
+                      every landmark pulled onto its partner, from area-preserving to nearly
                       conformal; the CIT is built from each stage until one builds without
                       the patch repair, and the stage of lowest CIT energy is kept: all
                       landmarks become anchors; slower, and the initial map is far more even;
