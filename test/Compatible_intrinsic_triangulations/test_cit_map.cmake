@@ -561,7 +561,10 @@ elseif(CASE STREQUAL "interrupt")
     message(STATUS "SKIPPED: no timeout program to send SIGINT")
     return()
   endif()
-  execute_process(COMMAND "${TIMEOUT}" --preserve-status -s INT 4 "${CIT_MAP}" --demo genus1
+  # --foreground: without it timeout signals the child and then its whole process group, so
+  # that cit_map can get two SIGINTs, and the second one terminates it (by design)
+  execute_process(COMMAND "${TIMEOUT}" --foreground --preserve-status -s INT 4 "${CIT_MAP}"
+                          --demo genus1
                           --demo-faces 4000 --out "${dir}/out"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message(STATUS "timeout -s INT 4 cit_map --demo genus1 --demo-faces 4000\n  -> exit ${rc}\n"
