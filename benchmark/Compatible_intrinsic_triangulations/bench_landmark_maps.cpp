@@ -24,6 +24,7 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
+#include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -169,8 +170,7 @@ int main(int argc, char** argv) {
           return 2;
         }
         // the CIT is built from every set of images written (each stage of the distortion
-        // minimization, or the Tutte images), as initialize_from_landmarks() does: a build
-        // without the patch repair stops the minimization, the lowest CIT energy is kept
+        // minimization, or the Tutte images) and assessed as initialize_from_landmarks() does
         Cit cit(a, b);
         CIT::Initialization_options io;
         io.fix_anchors = true;
@@ -183,11 +183,7 @@ int main(int argc, char** argv) {
           cit_seconds +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           ++builds;
-          CIT::Orbifold_stage_assessment verdict;
-          verdict.usable = ec == CIT::OK;
-          verdict.cost = verdict.usable ? cit.energy() : 0.;
-          verdict.stop = verdict.usable && cit.statistics().repaired_images == 0;
-          return verdict;
+          return CIT::assess_cit_build(cit, ec);
         };
         const CIT::Orbifold_initialization_result r = CIT::compute_orbifold_initial_images(
             a, b, landmarks[i], landmarks[j], ab, ba, o, get(CGAL::vertex_point, a),

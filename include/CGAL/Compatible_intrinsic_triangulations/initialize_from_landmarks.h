@@ -48,6 +48,20 @@ struct Landmark_initialization_result
 };
 
 /// \ingroup PkgCITRef
+/// returns how `initialize_from_landmarks()` assesses a stage's images from the outcome `ec` of
+/// building `cit` from them: usable if the CIT built, its energy as the cost, and the
+/// minimization stopped if it built without the patch repair (later stages only give up area
+/// preservation, while a repaired build can be far more uneven than a later stage's).
+template <class Cit>
+Orbifold_stage_assessment assess_cit_build(const Cit& cit, Error_code ec) {
+  Orbifold_stage_assessment verdict;
+  verdict.usable = ec == OK;
+  verdict.cost = verdict.usable ? cit.energy() : 0.;
+  verdict.stop = verdict.usable && cit.statistics().repaired_images == 0;
+  return verdict;
+}
+
+/// \ingroup PkgCITRef
 /// computes initial vertex images of two closed genus-0 meshes from matching landmark lists
 /// (`compute_orbifold_initial_images()`) and builds `cit` from them
 /// (`Compatible_intrinsic_triangulation_3::initialize()`).
@@ -96,19 +110,13 @@ initialize_from_landmarks(Cit& cit,
   const auto t0 = Clock::now();
   Landmark_initialization_result result;
   // the CIT is built from every set of images written (each stage of the distortion
-  // minimization, or the Tutte images). A stage from which it builds without the patch repair
-  // ends the minimization; of the stages that build, the one of lowest energy is kept (a
-  // repaired build can be far more uneven than a later stage's)
+  // minimization, or the Tutte images), assessed by assess_cit_build()
   bool built = false;
   auto build = [&]() {
     ++result.cit_builds;
     result.cit_status = cit.initialize(a_to_b, b_to_a, init);
     built = result.cit_status == OK;
-    Orbifold_stage_assessment verdict;
-    verdict.usable = built;
-    verdict.cost = built ? cit.energy() : 0.;
-    verdict.stop = built && cit.statistics().repaired_images == 0;
-    return verdict;
+    return assess_cit_build(cit, result.cit_status);
   };
   auto images = [&](const Orbifold_initialization_options& o) {
     return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o,

@@ -1608,16 +1608,15 @@ compute_orbifold_initial_images(const TriangleMesh& a,
         std::numeric_limits<double>::infinity();
   r.matched_landmarks = best.cones.size();
   // the usable stage of lowest cost: its images and figures
-  bool have_kept = false, kept_is_last = false;
+  bool have_kept = false;
   double kept_cost = 0;
   Orbifold_initialization_result kept;
   std::vector<std::pair<int, std::array<double, 3>>> kept_images[2];
   auto offer = [&]() {
     publish();
     const Orbifold_stage_assessment verdict = assess ? assess() : Orbifold_stage_assessment();
-    kept_is_last = false;
     if(verdict.usable && (!have_kept || verdict.cost < kept_cost)) {
-      have_kept = kept_is_last = true;
+      have_kept = true;
       kept_cost = verdict.cost;
       kept = r;
       for(int s = 0; s < 2; ++s)
@@ -1635,7 +1634,7 @@ compute_orbifold_initial_images(const TriangleMesh& a,
     r.message = "the distortion was not lowered: " + error;
   if(r.distortion_stages == 0) // the Tutte images
     offer();
-  else if(have_kept && !kept_is_last) {
+  else if(have_kept && kept.distortion_stage_kept != r.distortion_stages) { // not the last
     const std::size_t stages = r.distortion_stages, iterations = r.distortion_iterations;
     const std::string message = r.message;
     for(int s = 0; s < 2; ++s)
