@@ -864,6 +864,136 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
   }
 }
 
+TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[optimization]") {
+  CIT::Demo_pair_options o;
+  o.target_faces = 300;
+  Pair p;
+  CIT::make_demo_pair_genus1(p.a, p.b, p.a_img, p.b_img, o);
+  const std::string file = "cit_checkpoint_test_damage.txt";
+  Cit first(p.a, p.b);
+  REQUIRE(first.initialize(p.a_img, p.b_img) == CIT::OK);
+  CIT::Optimization_settings s;
+  s.max_steps = 3;
+  s.checkpoint_file = file;
+  REQUIRE(first.optimize(s).status == CIT::Optimization_report::MAX_STEPS);
+  std::string saved;
+  {
+    std::ifstream is(file, std::ios::binary);
+    std::ostringstream all;
+    all << is.rdbuf();
+    saved = all.str();
+  }
+  REQUIRE(saved.size() > 1000);
+  CIT::Optimization_settings resume;
+  resume.max_steps = 4;
+  resume.resume_file = file;
+  auto write = [&](const std::string& bytes) {
+    std::ofstream os(file, std::ios::binary | std::ios::trunc);
+    os << bytes;
+  };
+  // the undamaged checkpoint resumes, on a CIT built from the same images as on a fresh object
+  {
+    Cit c(p.a, p.b);
+    REQUIRE(c.initialize(p.a_img, p.b_img) == CIT::OK);
+    const CIT::Optimization_report r = c.optimize(resume);
+    INFO(r.message);
+    REQUIRE(r.status == CIT::Optimization_report::MAX_STEPS);
+    REQUIRE(r.steps == 4);
+  }
+  Cit c(p.a, p.b);
+  auto refused = [&](const std::string& why) {
+    const CIT::Optimization_report r = c.optimize(resume);
+    INFO(why << ": " << r.message);
+    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.message.find(file) != std::string::npos);
+    return r.message;
+  };
+  // byte changes all over the file, the text and the binary parts (history, CIT), and
+  // truncations: every one is refused (a checksum that a change left intact would have to be
+  // resumed to the uninterrupted result, which a change in the state cannot give)
+  std::mt19937 rng(7);
+  for(int k = 0; k < 300; ++k) {
+    std::string damaged = saved;
+    const std::size_t at = std::uniform_int_distribution<std::size_t>(0, saved.size() - 1)(rng);
+    if(k % 3 == 2) {
+      damaged.resize(at);
+    } else {
+      const int bit = std::uniform_int_distribution<int>(0, 7)(rng);
+      damaged[at] = char(damaged[at] ^ (1 << bit));
+      if(k % 3 == 1 && at + 1 < saved.size()) // two neighbouring bytes
+        damaged[at + 1] = char(damaged[at + 1] ^ 0x10);
+    }
+    write(damaged);
+    refused("change " + std::to_string(k) + " at byte " + std::to_string(at));
+  }
+  write(saved + "x");
+  refused("a byte appended");
+  write("");
+  refused("an empty file");
+  // a checkpoint of another version
+  write("cit-optimizer-checkpoint 7\nvertices 1 2\n");
+  REQUIRE(refused("version 7").find("version 7") != std::string::npos);
+  write(saved);
+  // other optimization settings that change the path
+  {
+    CIT::Optimization_settings other = resume;
+    other.armijo = 1e-4;
+    other.history_size = 3;
+    Cit d(p.a, p.b);
+    REQUIRE(d.initialize(p.a_img, p.b_img) == CIT::OK);
+    const CIT::Optimization_report r = d.optimize(other);
+    INFO(r.message);
+    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.message.find("armijo, history_size") != std::string::npos);
+  }
+  // settings that do not change the path are free: threads, the checkpoint interval
+  {
+    CIT::Optimization_settings other = resume;
+    other.threads = 2;
+    other.checkpoint_interval = 5;
+    Cit d(p.a, p.b);
+    REQUIRE(d.initialize(p.a_img, p.b_img) == CIT::OK);
+    REQUIRE(d.optimize(other).status == CIT::Optimization_report::MAX_STEPS);
+  }
+  // other construction options of the CIT
+  {
+    CIT::Initialization_options io;
+    io.snap_threshold = 0.001;
+    Cit d(p.a, p.b);
+    REQUIRE(d.initialize(p.a_img, p.b_img, io) == CIT::OK);
+    const CIT::Optimization_report r = d.optimize(resume);
+    INFO(r.message);
+    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.message.find("construction options differ (snap_threshold)") != std::string::npos);
+  }
+  // other initial images: those after the three steps
+  {
+    std::array<std::vector<CIT::Surface_point>, 2> moved;
+    for(int side = 0; side < 2; ++side)
+      for(int i = 0; i < first.triangulation(side).number_of_original_vertices(); ++i)
+        moved[side].push_back(first.built_from(side, i));
+    Cit d(p.a, p.b);
+    REQUIRE(d.initialize_from_points(moved, CIT::Initialization_options()) == CIT::OK);
+    const CIT::Optimization_report r = d.optimize(resume);
+    INFO(r.message);
+    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.message.find("initial vertex images differ") != std::string::npos);
+  }
+  // another mesh with the same vertex counts: one vertex of A moved
+  {
+    Mesh a2 = p.a;
+    const auto v = *vertices(a2).begin();
+    const K::Point_3 q = a2.point(v);
+    a2.point(v) = K::Point_3(q.x() * 1.01, q.y(), q.z());
+    Cit d(a2, p.b);
+    const CIT::Optimization_report r = d.optimize(resume);
+    INFO(r.message);
+    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.message.find("the meshes differ") != std::string::npos);
+  }
+  std::remove(file.c_str());
+}
+
 namespace {
 
 // the radial projection of direction x onto a star-shaped mesh around the origin

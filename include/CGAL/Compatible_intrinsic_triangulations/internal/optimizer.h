@@ -10,6 +10,7 @@
 // reference implementation.
 
 #include <CGAL/Compatible_intrinsic_triangulations/Optimization_settings.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/checksum.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/parallel.h>
@@ -31,6 +32,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -71,6 +73,7 @@ public:
     State st;
     st.wL = m_set.initial_laplacian_weight;
     m_smax = -1; // estimated at the first step
+    m_inputs = input_fingerprint();
     if(!m_set.resume_file.empty()) {
       std::string error;
       if(!load_checkpoint(m_set.resume_file, st, report, error)) {
@@ -257,6 +260,141 @@ private:
 
   // ---------------------------------------------------------------- state and checkpoints
 
+  static constexpr int checkpoint_version = 8;
+
+  typedef std::vector<std::pair<std::string, double>> Named_values;
+
+  // What a run started from, written in its checkpoints; a run resumed from one must start
+  // from the same, or it would not take the steps of the uninterrupted run.
+  struct Input_fingerprint
+  {
+    std::string meshes;    // checksum of the two input meshes (connectivity and edge lengths)
+    std::string images;    // checksum of the initial images; "-": no CIT when optimize() began
+    Named_values settings; // the Optimization_settings that change the path
+    Named_values initial_options; // the CIT's Initialization_options (but the threads)
+
+    void write(std::ostream& os) const {
+      os << "inputs meshes " << meshes << " images " << images << '\n';
+      write_values(os, "settings", settings);
+      write_values(os, "initial_options", initial_options);
+    }
+    bool read(std::istream& is) {
+      std::string t1, t2, t3;
+      return bool(is >> t1 >> t2 >> meshes >> t3 >> images) && t1 == "inputs" && t2 == "meshes" &&
+             t3 == "images" && read_values(is, "settings", settings) &&
+             read_values(is, "initial_options", initial_options);
+    }
+    // why a run that starts from `now` cannot resume from this; empty if it can. The images and
+    // the initial options are compared only if both are known.
+    std::string mismatch(const Input_fingerprint& now) const {
+      std::string why;
+      auto add = [&](const std::string& s) { why += (why.empty() ? "" : "; ") + s; };
+      if(meshes != now.meshes)
+        add("the meshes differ (the same vertex counts, but other connectivity or edge "
+            "lengths)");
+      if(images != "-" && now.images != "-" && images != now.images)
+        add("the initial vertex images differ");
+      const std::string s = differing_names(settings, now.settings);
+      if(!s.empty())
+        add("optimization settings differ (" + s + ")");
+      if(!initial_options.empty() && !now.initial_options.empty()) {
+        const std::string o = differing_names(initial_options, now.initial_options);
+        if(!o.empty())
+          add("CIT construction options differ (" + o + ")");
+      }
+      return why;
+    }
+
+  private:
+    static void write_values(std::ostream& os, const char* tag, const Named_values& v) {
+      os << tag << ' ' << v.size();
+      for(const auto& nv : v) {
+        os << ' ' << nv.first << ' ';
+        write_hex(os, nv.second);
+      }
+      os << '\n';
+    }
+    static bool read_values(std::istream& is, const char* tag, Named_values& v) {
+      std::string t;
+      std::size_t n = 0;
+      if(!(is >> t >> n) || t != tag || n > 100)
+        return false;
+      v.resize(n);
+      for(auto& nv : v)
+        if(!(is >> nv.first) || !read_hex(is, nv.second))
+          return false;
+      return true;
+    }
+    static std::string differing_names(const Named_values& a, const Named_values& b) {
+      std::string names;
+      for(const auto& x : a) {
+        bool same = false;
+        for(const auto& y : b)
+          if(y.first == x.first)
+            same = y.second == x.second || (std::isnan(y.second) && std::isnan(x.second));
+        if(!same)
+          names += (names.empty() ? "" : ", ") + x.first;
+      }
+      for(const auto& y : b) {
+        bool found = false;
+        for(const auto& x : a)
+          found = found || x.first == y.first;
+        if(!found)
+          names += (names.empty() ? "" : ", ") + y.first;
+      }
+      return names;
+    }
+  };
+
+  Input_fingerprint input_fingerprint() const {
+    Input_fingerprint f;
+    Checksum meshes;
+    for(int side = 0; side < 2; ++side) {
+      const Triangulation& I = m_cit.core().tri[side].input();
+      meshes.add(I.next_halfedge);
+      meshes.add(I.target_vertex);
+      meshes.add(I.edge_length);
+    }
+    f.meshes = meshes.hex();
+    f.images = "-";
+    if(m_cit.is_compatible()) {
+      Checksum images;
+      for(int side = 0; side < 2; ++side)
+        for(int i = 0; i < m_n[side]; ++i) {
+          const Surface_point& p = m_cit.built_from(side, i);
+          images.add(int(p.kind));
+          images.add(int(p.element));
+          for(double c : p.coordinates)
+            images.add(c);
+        }
+      f.images = images.hex();
+      const Initialization_options& o = m_cit.initialization_options();
+      f.initial_options = {{"fix_anchors", double(o.fix_anchors)},
+                           {"snap_threshold", o.snap_threshold},
+                           {"zero_weight", o.zero_weight},
+                           {"flip_min_relative_area", o.flip_min_relative_area},
+                           {"straight_angle_tolerance", o.straight_angle_tolerance},
+                           {"energy_flip_margin", o.energy_flip_margin},
+                           {"patch_repair_rounds", double(o.patch_repair_rounds)}};
+    }
+    const Optimization_settings& z = m_set;
+    f.settings = {{"energy_decrease_threshold", z.energy_decrease_threshold},
+                  {"armijo", z.armijo},
+                  {"initial_laplacian_weight", z.initial_laplacian_weight},
+                  {"laplacian_weight_factor", z.laplacian_weight_factor},
+                  {"search_every_laplacian_weight", double(z.search_every_laplacian_weight)},
+                  {"final_energy_flip_margin", z.final_energy_flip_margin},
+                  {"max_step_factor", z.max_step_factor},
+                  {"backtracking_factor", z.backtracking_factor},
+                  {"hessian_projection_value", z.hessian_projection_value},
+                  {"snap_threshold", z.snap_threshold},
+                  {"temporal_smoothing", double(z.temporal_smoothing)},
+                  {"history_size", double(z.history_size)},
+                  {"incremental_trials", double(z.incremental_trials)},
+                  {"max_line_search_trials", double(z.max_line_search_trials)}};
+    return f;
+  }
+
   static void write_hex(std::ostream& os, double x) {
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%a", x);
@@ -280,21 +418,20 @@ private:
     return end && *end == '\0';
   }
 
-  // the whole state, in text with exact (hexadecimal) doubles
+  // The whole state, in text with exact (hexadecimal) doubles, and two binary blocks; first
+  // the fingerprints of what the run started from, last a checksum of all the bytes before it.
+  // Version 8 (the first with the fingerprints and the checksum; earlier versions are refused).
   bool save_checkpoint(const std::string& file,
                        const State& st,
                        const Optimization_report& report,
                        std::string& error) const {
     const std::string tmp = file + ".tmp";
     {
-      std::ofstream os(tmp, std::ios::binary);
-      if(!os) {
-        error = "cannot write the checkpoint " + tmp;
-        return false;
-      }
+      std::ostringstream os(std::ios::binary);
       const Initialization_options& o = m_cit.initialization_options();
-      os << "cit-optimizer-checkpoint 7\nvertices " << m_n[0] << ' ' << m_n[1] << "\noptions "
-         << int(o.fix_anchors) << ' ';
+      os << "cit-optimizer-checkpoint " << checkpoint_version << '\n';
+      m_inputs.write(os);
+      os << "vertices " << m_n[0] << ' ' << m_n[1] << "\noptions " << int(o.fix_anchors) << ' ';
       write_hex(os, o.snap_threshold);
       os << ' ';
       write_hex(os, o.zero_weight);
@@ -361,7 +498,11 @@ private:
       os << "cit\n";
       m_cit.write_state(os);
       os << "\nend\n";
-      if(!os) {
+      const std::string body = os.str();
+      std::ofstream file_stream(tmp, std::ios::binary);
+      file_stream << body << "checksum " << Checksum::to_hex(Checksum::of(body)) << '\n';
+      file_stream.close();
+      if(!os || !file_stream) {
         error = "cannot write the checkpoint " + tmp;
         return false;
       }
@@ -377,23 +518,52 @@ private:
                        State& st,
                        Optimization_report& report,
                        std::string& error) {
-    std::ifstream is(file, std::ios::binary);
-    if(!is) {
-      error = file + ": cannot open the checkpoint";
-      return false;
-    }
     auto bad = [&](const std::string& what) {
       error = file + ": " + what;
       return false;
     };
+    std::string contents;
+    {
+      std::ifstream in(file, std::ios::binary);
+      if(!in) {
+        error = file + ": cannot open the checkpoint";
+        return false;
+      }
+      std::ostringstream all;
+      all << in.rdbuf();
+      if(in.bad())
+        return bad("cannot read the checkpoint");
+      contents = all.str();
+    }
     std::string tag;
     int version = 0;
-    // version 3 adds the transport failures to the state line, version 4 the ordering line,
-    // version 5 the energy flip margin to the options and the energy_flips line, version 6 the
-    // straight-angle tolerance to the options and the failed builds to the state line, version
-    // 7 the incremental and partial trials to the state line and the CIT itself (binary)
-    if(!(is >> tag >> version) || tag != "cit-optimizer-checkpoint" || version < 2 || version > 7)
-      return bad("not an optimizer checkpoint (versions 2 to 7)");
+    {
+      std::istringstream header(contents.substr(0, 64));
+      if(!(header >> tag >> version) || tag != "cit-optimizer-checkpoint")
+        return bad("not an optimizer checkpoint");
+    }
+    if(version != checkpoint_version)
+      return bad("a checkpoint of version " + std::to_string(version) + ", this version reads " +
+                 std::to_string(checkpoint_version) +
+                 " only (the first with a checksum and the fingerprints of the inputs): start "
+                 "the optimization again");
+    // the last line: "checksum" and 16 hexadecimal digits, over every byte before it
+    const std::string checksum_tag = "checksum ";
+    const std::size_t line_size = checksum_tag.size() + 17;
+    if(contents.size() < line_size || contents.back() != '\n' ||
+       contents.compare(contents.size() - line_size, checksum_tag.size(), checksum_tag) != 0 ||
+       (contents.size() > line_size && contents[contents.size() - line_size - 1] != '\n'))
+      return bad("the checkpoint is truncated or damaged (it does not end with its checksum)");
+    const std::string body = contents.substr(0, contents.size() - line_size);
+    const std::string saved_sum = contents.substr(contents.size() - 17, 16);
+    if(saved_sum != Checksum::to_hex(Checksum::of(body)))
+      return bad("the checkpoint is damaged: its checksum does not match its contents");
+    contents.clear();
+    std::istringstream is(body, std::ios::binary);
+    is >> tag >> version;
+    Input_fingerprint saved;
+    if(!saved.read(is))
+      return bad("bad inputs line");
     int na = 0, nb = 0;
     if(!(is >> tag >> na >> nb) || tag != "vertices")
       return bad("missing vertex counts");
@@ -401,57 +571,64 @@ private:
       return bad("written for meshes with " + std::to_string(na) + " and " + std::to_string(nb) +
                  " vertices, these have " + std::to_string(m_n[0]) + " and " +
                  std::to_string(m_n[1]));
+    const std::string mismatch = saved.mismatch(m_inputs);
+    if(!mismatch.empty())
+      return bad("written for other inputs: " + mismatch);
     Initialization_options o;
     int anchors = 0;
     if(!(is >> tag >> anchors) || tag != "options" || !read_hex(is, o.snap_threshold) ||
        !read_hex(is, o.zero_weight) || !read_hex(is, o.flip_min_relative_area))
       return bad("bad options line");
     o.fix_anchors = anchors != 0;
-    // written before the tolerance existed: the reference's rule, which that code followed
-    o.straight_angle_tolerance = 0;
-    if(version >= 5) {
-      if(!read_hex(is, o.energy_flip_margin) ||
-         (version >= 6 && !read_hex(is, o.straight_angle_tolerance)))
-        return bad("bad options line");
-      if(!(is >> tag >> report.energy_flips_from_step) || tag != "energy_flips" ||
-         !read_hex(is, report.energy_before_energy_flips))
-        return bad("bad energy_flips line");
-    }
+    if(!read_hex(is, o.energy_flip_margin) || !read_hex(is, o.straight_angle_tolerance))
+      return bad("bad options line");
+    if(!(is >> tag >> report.energy_flips_from_step) || tag != "energy_flips" ||
+       !read_hex(is, report.energy_before_energy_flips))
+      return bad("bad energy_flips line");
     int first_order = 0;
     if(!(is >> tag >> report.steps) || tag != "state" || !read_hex(is, st.wL) ||
        !read_hex(is, m_smax) ||
        !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
-         report.cit_builds >> m_history_resets) ||
-       (version >= 3 && !(is >> m_transport_failures)) ||
-       (version >= 6 && !(is >> report.failed_cit_builds)) ||
-       (version >= 7 && !(is >> report.incremental_cit_trials >> report.partial_cit_trials)))
+         report.cit_builds >> m_history_resets >> m_transport_failures >>
+         report.failed_cit_builds >> report.incremental_cit_trials >> report.partial_cit_trials))
       return bad("bad state line");
+    if(report.steps < 0 || !(std::isfinite(st.wL) && st.wL > 0) || !std::isfinite(m_smax) ||
+       st.successes < 0 || st.successes_before < 0 || report.mode_switches < 0 ||
+       report.cit_builds < 0 || m_history_resets < 0 || m_transport_failures < 0 ||
+       report.failed_cit_builds < 0 || report.incremental_cit_trials < 0 ||
+       report.partial_cit_trials < 0)
+      return bad("bad state line (a count or weight out of range)");
     st.first_order = first_order != 0;
     std::vector<int> ordering;
     double ordering_flops = 0;
-    if(version >= 4) {
-      std::size_t n = 0;
-      if(!(is >> tag >> n) || tag != "ordering" ||
-         (n != 0 && n != 2 * std::size_t(m_n[0] + m_n[1])) || !read_hex(is, ordering_flops))
-        return bad("bad ordering line");
-      ordering.resize(n);
-      std::vector<char> seen(n, 0);
-      for(int& i : ordering) {
-        if(!(is >> i) || i < 0 || std::size_t(i) >= n || seen[i])
-          return bad("the ordering is not a permutation");
-        seen[i] = 1;
-      }
+    std::size_t n_ordering = 0;
+    if(!(is >> tag >> n_ordering) || tag != "ordering" ||
+       (n_ordering != 0 && n_ordering != 2 * std::size_t(m_n[0] + m_n[1])) ||
+       !read_hex(is, ordering_flops))
+      return bad("bad ordering line");
+    ordering.resize(n_ordering);
+    std::vector<char> seen(n_ordering, 0);
+    for(int& i : ordering) {
+      if(!(is >> i) || i < 0 || std::size_t(i) >= n_ordering || seen[i])
+        return bad("the ordering is not a permutation");
+      seen[i] = 1;
     }
+    // row 0 and one row per accepted step, numbered in order
     std::size_t nrows = 0;
-    if(!(is >> tag >> nrows) || tag != "rows" || nrows == 0 || nrows > 100000000)
+    if(!(is >> tag >> nrows) || tag != "rows" || nrows != std::size_t(report.steps) + 1)
       return bad("bad rows line");
-    report.rows.resize(nrows);
-    for(Optimization_step& r : report.rows) {
+    report.rows.clear();
+    for(std::size_t k = 0; k < nrows; ++k) {
+      Optimization_step r;
       int fo = 0;
       if(!(is >> r.step) || !read_hex(is, r.energy) || !read_hex(is, r.step_size) || !(is >> fo) ||
-         !read_hex(is, r.laplacian_weight) || !(is >> r.cit_builds) || !read_hex(is, r.seconds))
+         !read_hex(is, r.laplacian_weight) || !(is >> r.cit_builds) || !read_hex(is, r.seconds) ||
+         r.step != int(k) || !std::isfinite(r.energy))
         return bad("bad step row");
       r.first_order = fo != 0;
+      report.rows.push_back(r);
+    }
+    for(Optimization_step& r : report.rows) {
       r.energy_flips = o.energy_flip_margin >= 0 && (report.energy_flips_from_step < 0 ||
                                                      r.step > report.energy_flips_from_step);
     }
@@ -486,6 +663,10 @@ private:
       if(!(is >> tag >> rows >> nnz) || tag != "entry" || rows != N || nnz < 0 ||
          nnz > long(N) * N || is.get() != '\n')
         return bad("bad history entry");
+      if(!Tri::stream_holds(is, std::uint64_t(N) * sizeof(double) +
+                                    (std::uint64_t(N) + 1 + std::uint64_t(nnz)) * sizeof(int) +
+                                    std::uint64_t(nnz) * sizeof(double)))
+        return bad("truncated history entry");
       h.gradient.resize(N);
       std::vector<int> outer(std::size_t(N) + 1), inner(nnz);
       std::vector<double> values(nnz);
@@ -503,25 +684,23 @@ private:
           return bad("inconsistent history entry");
       h.hessian = Eigen::Map<const Sparse>(N, N, nnz, outer.data(), inner.data(), values.data());
     }
-    if(version >= 7) {
-      if(!(is >> tag) || tag != "cit" || is.get() != '\n')
-        return bad("no saved CIT");
-      if(!m_cit.read_state(is, images, o))
-        return bad("the saved CIT is damaged: " + m_cit.message());
-      for(int side = 0; side < 2; ++side)
-        for(int i = 0; i < m_n[side]; ++i)
-          if(m_cit.corresponding_vertex(side, i) < 0)
-            return bad("the saved CIT is damaged: an input vertex has no partner");
-    }
+    if(!(is >> tag) || tag != "cit" || is.get() != '\n')
+      return bad("no saved CIT");
+    if(!m_cit.read_state(is, images, o))
+      return bad("the saved CIT is damaged: " + m_cit.message());
+    for(int side = 0; side < 2; ++side)
+      for(int i = 0; i < m_n[side]; ++i)
+        if(m_cit.corresponding_vertex(side, i) < 0)
+          return bad("the saved CIT is damaged: an input vertex has no partner");
     if(!(is >> tag) || tag != "end")
       return bad("truncated checkpoint");
-    if(version < 7 && m_cit.initialize_from_points(images, o) != OK)
-      return bad("the saved images do not give a CIT: " + m_cit.message());
     if(m_cit.energy() != report.rows.back().energy)
       return bad("the rebuilt CIT has energy " + std::to_string(m_cit.energy()) +
                  " instead of the saved " + std::to_string(report.rows.back().energy));
     m_history = std::move(history);
     m_cholesky.set_ordering(std::move(ordering), ordering_flops);
+    // later checkpoints describe the start of the first run, whose images this run may not have
+    m_inputs = std::move(saved);
     return true;
   }
 
@@ -1421,6 +1600,7 @@ private:
   int m_incremental_trials = 0; // of m_builds: images moved in the current CIT instead
   int m_partial_trials = 0;     // of those: some images held back
   int m_transport_failures = 0;
+  Input_fingerprint m_inputs; // of the run, written in the checkpoints
   int m_history_resets = 0;
   std::deque<History_entry> m_history; // newest first, in the frames of the current CIT
   Images m_moved;                      // the images of the accepted step before the CIT build

@@ -639,12 +639,20 @@ public:
 
   // ================================================================ insertion
   /// inserts a vertex at point (f, b) of intrinsic face f; `target` is the requested location
-  /// on the input mesh if known (used to store the location exactly)
+  /// on the input mesh if known (used to store the location exactly). Returns the new vertex,
+  /// or null_index (nothing changed) if a new triangle's lengths would violate the strict
+  /// triangle inequality (the point is, in double precision, on an edge or at a corner of f).
   int insert_in_face(int f, const std::array<double, 3>& b, const Surface_point* target = nullptr) {
     const std::array<Vec2, 3> c = m_tri.face_layout(f);
     const Vec2 q = b[0] * c[0] + b[1] * c[1] + b[2] * c[2];
     const std::array<int, 3> h = m_tri.face_halfedges(f);
     const std::array<int, 3> corner = m_tri.face_vertices(f);
+    std::array<double, 3> spoke;
+    for(int k = 0; k < 3; ++k)
+      spoke[k] = (q - c[k]).norm();
+    for(int k = 0; k < 3; ++k) // the triangle on h[k]: corners k, k + 1 and the new vertex
+      if(!strict_triangle(m_tri.length(h[k]), spoke[(k + 1) % 3], spoke[k]))
+        return null_index;
     const int v = new_vertex();
     std::array<int, 3> out, in; // out[k] = v -> corner k
     for(int k = 0; k < 3; ++k) {
@@ -653,7 +661,7 @@ public:
       in[k] = 2 * e + 1;
       m_tri.target_vertex[out[k]] = corner[k];
       m_tri.target_vertex[in[k]] = v;
-      m_tri.edge_length[e] = (q - c[k]).norm();
+      m_tri.edge_length[e] = spoke[k];
     }
     const int f1 = m_tri.new_face(), f2 = m_tri.new_face();
     m_tri.make_face(f, h[0], in[1], out[0]);
@@ -667,7 +675,10 @@ public:
     return v;
   }
 
-  /// inserts a vertex on intrinsic edge e at parameter s along its canonical halfedge
+  /// inserts a vertex on intrinsic edge e at parameter s along its canonical halfedge. Returns
+  /// the new vertex, or null_index (nothing changed) if a new triangle's lengths would violate
+  /// the strict triangle inequality (s rounds to an end of e, or the point is, in double
+  /// precision, on another edge of the two faces).
   int insert_on_edge(int e, double s, const Surface_point* target = nullptr) {
     const int h = 2 * e, t = 2 * e + 1;
     const int h1 = m_tri.next(h), h2 = m_tri.next(h1); // j->k, k->i
@@ -681,6 +692,15 @@ public:
     const Vec2 q = (1 - s) * pi_ + s * pj;
     const double len = m_tri.edge_length[e];
     const double phi_ji = m_tri.signpost[t];
+    {
+      const double to_i = s * len, to_j = (1 - s) * len, to_k = (q - pk).norm(),
+                   to_l = (q - pl).norm();
+      if(!strict_triangle(to_i, to_k, m_tri.length(h2)) ||
+         !strict_triangle(to_j, m_tri.length(h1), to_k) ||
+         !strict_triangle(to_j, to_l, m_tri.length(t2)) ||
+         !strict_triangle(to_i, m_tri.length(t1), to_l))
+        return null_index;
+    }
 
     const int m = new_vertex();
     const int e2 = m_tri.new_edge(); // m -> j (canonical)
@@ -730,8 +750,9 @@ public:
     return m;
   }
 
-  /// inserts a vertex at a point of the input mesh; returns the new vertex, or the existing
-  /// intrinsic vertex if the point is an original vertex
+  /// inserts a vertex at a point of the input mesh; returns the new vertex, the existing
+  /// intrinsic vertex if the point is one, or null_index (nothing changed) if no insertion
+  /// keeps the strict triangle inequality (the point is, in double precision, at a vertex)
   int insert_input_point(const Surface_point& p_in) {
     const Surface_point p = reduce(input(), p_in);
     if(p.is_vertex())
@@ -741,7 +762,19 @@ public:
       return q.element;
     if(q.is_edge())
       return insert_on_edge(q.element, q.t(), &p);
-    return insert_in_face(q.element, q.coordinates, &p);
+    const int v = insert_in_face(q.element, q.coordinates, &p);
+    if(v != null_index)
+      return v;
+    // the point is, in double precision, on an edge of its intrinsic face (or the face is so
+    // thin that a split would be degenerate): on the edge opposite its smallest coordinate
+    const std::array<double, 3>& b = q.coordinates;
+    const int k = int(std::min_element(b.begin(), b.end()) - b.begin());
+    const int hk = m_tri.face_halfedges(q.element)[(k + 1) % 3]; // corner k+1 -> corner k+2
+    const double to_target = b[(k + 2) % 3] / (b[(k + 1) % 3] + b[(k + 2) % 3]);
+    const double s = hk % 2 == 0 ? to_target : 1 - to_target;
+    if(!(s > 0 && s < 1))
+      return null_index;
+    return insert_on_edge(hk >> 1, s, &p);
   }
 
   // ================================================================ removal
@@ -1563,6 +1596,18 @@ public:
     for(int v : next)
       if(!in(v, nv))
         return false;
+    if(!t.is_consistent())
+      return false;
+    {
+      // the per-input-edge vertex lists: disjoint chains (no cycle to walk forever)
+      std::vector<char> listed(nv, 0);
+      for(int v : head)
+        for(; v != null_index; v = next[v]) {
+          if(listed[v])
+            return false;
+          listed[v] = 1;
+        }
+    }
     const Triangulation& I = input();
     std::vector<Surface_point> location(nv);
     for(std::size_t v = 0; v < nv; ++v) {
@@ -1587,6 +1632,18 @@ public:
     return true;
   }
 
+  /// whether `is` has at least `bytes` bytes left (true if it cannot tell): a size read from
+  /// a damaged file must not make the reader allocate more than the file could hold
+  static bool stream_holds(std::istream& is, std::uint64_t bytes) {
+    const std::istream::pos_type here = is.tellg();
+    if(here == std::istream::pos_type(-1))
+      return true;
+    is.seekg(0, std::ios::end);
+    const std::istream::pos_type end = is.tellg();
+    is.seekg(here);
+    return end != std::istream::pos_type(-1) && end >= here && std::uint64_t(end - here) >= bytes;
+  }
+
   /// one array as its size (64 bits) and its elements (native binary)
   template <class T>
   static void write_block(std::ostream& os, const std::vector<T>& v) {
@@ -1597,7 +1654,8 @@ public:
   template <class T>
   static bool read_block(std::istream& is, std::vector<T>& v) {
     std::uint64_t n = 0;
-    if(!is.read(reinterpret_cast<char*>(&n), sizeof n) || n > (std::uint64_t(1) << 32))
+    if(!is.read(reinterpret_cast<char*>(&n), sizeof n) || n > (std::uint64_t(1) << 32) ||
+       !stream_holds(is, n * sizeof(T)))
       return false;
     v.resize(std::size_t(n));
     return bool(is.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))));

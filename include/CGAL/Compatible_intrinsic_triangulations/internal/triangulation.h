@@ -144,6 +144,97 @@ struct Triangulation
     return true;
   }
 
+  /// whether the arrays describe a closed triangulation that every navigation above can walk
+  /// without leaving the arrays or looping forever: index ranges, twins alive together, faces of
+  /// three halfedges, vertex umbrellas that return to their start (manifold), free lists of
+  /// exactly the dead elements, finite positive lengths with the strict triangle inequality in
+  /// every face, finite signposts and angle sums. Bounded work, for data read from a file.
+  bool is_consistent() const {
+    const std::size_t nh = next_halfedge.size(), nv = vertex_halfedge.size(),
+                      nf = face_halfedge.size();
+    if(nh % 2 != 0 || target_vertex.size() != nh || incident_face.size() != nh ||
+       signpost.size() != nh || edge_length.size() != nh / 2 || vertex_angle_sum.size() != nv)
+      return false;
+    auto index = [](int i, std::size_t n) { return i >= 0 && std::size_t(i) < n; };
+    auto alive_h = [&](int h) { return index(h, nh) && next_halfedge[h] != null_index; };
+    std::vector<int> outgoing(nv, 0);
+    for(std::size_t hu = 0; hu < nh; ++hu) {
+      const int h = int(hu);
+      if(next_halfedge[h] == null_index) {
+        if(next_halfedge[h ^ 1] != null_index)
+          return false;
+        continue;
+      }
+      const int h1 = next_halfedge[h];
+      if(!alive_h(h1) || !alive_h(next_halfedge[h1]))
+        return false;
+      const int h2 = next_halfedge[h1];
+      if(next_halfedge[h2] != h || h1 == h || h2 == h || h1 == h2 || !alive_h(h ^ 1))
+        return false;
+      const int f = incident_face[h];
+      if(!index(f, nf) || incident_face[h1] != f || incident_face[h2] != f)
+        return false;
+      const int r = face_halfedge[f];
+      if(r != h && r != h1 && r != h2)
+        return false;
+      if(!index(target_vertex[h], nv) || !index(target_vertex[h ^ 1], nv) ||
+         target_vertex[h] != target_vertex[h1 ^ 1])
+        return false;
+      ++outgoing[target_vertex[h ^ 1]];
+      if(!std::isfinite(signpost[h]))
+        return false;
+    }
+    for(std::size_t f = 0; f < nf; ++f) {
+      const int r = face_halfedge[f];
+      if(r == null_index)
+        continue;
+      if(!alive_h(r) || incident_face[r] != int(f))
+        return false;
+      const int r1 = next_halfedge[r], r2 = next_halfedge[r1];
+      const double a = edge_length[r >> 1], b = edge_length[r1 >> 1], c = edge_length[r2 >> 1];
+      if(!(std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && a > 0 && b > 0 && c > 0 &&
+           a < b + c && b < a + c && c < a + b))
+        return false;
+    }
+    for(std::size_t v = 0; v < nv; ++v) {
+      const int h0 = vertex_halfedge[v];
+      if(h0 == null_index) {
+        if(outgoing[v] != 0)
+          return false;
+        continue;
+      }
+      if(!alive_h(h0) || target_vertex[h0 ^ 1] != int(v) || outgoing[v] == 0 ||
+         !(std::isfinite(vertex_angle_sum[v]) && vertex_angle_sum[v] > 0))
+        return false;
+      int h = h0;
+      for(int k = 1; k < outgoing[v]; ++k) { // one umbrella covers every outgoing halfedge
+        h = ccw(h);
+        if(h == h0)
+          return false;
+      }
+      if(ccw(h) != h0)
+        return false;
+    }
+    // the free lists hold exactly the dead elements, once each
+    auto free_list_ok = [&](const std::vector<int>& list, std::size_t n, auto dead) {
+      std::vector<char> seen(n, 0);
+      std::size_t dead_count = 0;
+      for(std::size_t i = 0; i < n; ++i)
+        dead_count += dead(int(i)) ? 1 : 0;
+      for(int i : list) {
+        if(!index(i, n) || seen[i] || !dead(i))
+          return false;
+        seen[i] = 1;
+      }
+      return list.size() == dead_count;
+    };
+    return free_list_ok(free_vertices, nv,
+                        [&](int v) { return vertex_halfedge[v] == null_index; }) &&
+           free_list_ok(free_edges, nh / 2,
+                        [&](int e) { return next_halfedge[2 * e] == null_index; }) &&
+           free_list_ok(free_faces, nf, [&](int f) { return face_halfedge[f] == null_index; });
+  }
+
   /// position of `h` among the halfedges of its face, counted from the face's reference halfedge
   int index_in_face(int h) const {
     const int r = face_halfedge[incident_face[h]];
