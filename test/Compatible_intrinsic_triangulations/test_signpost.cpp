@@ -384,8 +384,75 @@ TEST_CASE("bad input meshes are rejected with an error", "[signpost]") {
     }
     Signpost t(m);
     INFO(CIT::get_error_message(t.error_code()));
+    // Surface_mesh::add_face() refuses some of the faces at the shared vertex, which leaves
+    // holes: "not closed" here; a face graph that holds such a vertex gets ERROR_NON_MANIFOLD
     REQUIRE(t.error_code() != CIT::OK);
   }
+  // a closed tetrahedron (o, a, b, c), consistently oriented
+  auto add_tetrahedron = [](Mesh& m, const std::array<K::Point_3, 4>& p) {
+    std::array<V, 4> q;
+    for(int i = 0; i < 4; ++i)
+      q[i] = m.add_vertex(p[i]);
+    m.add_face(q[0], q[2], q[1]);
+    m.add_face(q[0], q[1], q[3]);
+    m.add_face(q[0], q[3], q[2]);
+    m.add_face(q[1], q[2], q[3]);
+  };
+  SECTION("two connected components: a torus and a tetrahedron") {
+    Mesh m;
+    CIT::make_torus(m, 1.0, 0.4, 12, 8);
+    add_tetrahedron(
+        m, {{K::Point_3(3, 0, 0), K::Point_3(4, 0, 0), K::Point_3(3, 1, 0), K::Point_3(3, 0, 1)}});
+    REQUIRE(CGAL::is_closed(m));
+    Signpost t(m);
+    REQUIRE(t.error_code() == CIT::ERROR_DISCONNECTED_MESH);
+  }
+  SECTION("duplicate vertices: an edge of zero length") {
+    Mesh m;
+    CIT::make_icosphere(m, 1);
+    const V v0(0);
+    m.point(v0) = m.point(source(halfedge(v0, m), m));
+    Signpost t(m);
+    REQUIRE(t.error_code() == CIT::ERROR_DUPLICATE_VERTEX);
+  }
+  SECTION("a face not collinear, but too flat for double lengths") {
+    // corners (0,0,0), (1,0,0), (0.5,1e-17,0): not collinear (exactly), but the two short
+    // sides round to 0.5 each, so that the lengths are 1, 0.5, 0.5
+    Mesh m;
+    add_tetrahedron(m, {{K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(0.5, 1e-17, 0),
+                         K::Point_3(0.5, 0.3, 1)}});
+    Signpost t(m);
+    REQUIRE(t.error_code() == CIT::ERROR_DEGENERATE_EDGE_LENGTHS);
+  }
+}
+
+TEST_CASE("insertions that would break the strict triangle inequality change nothing",
+          "[signpost]") {
+  Mesh m;
+  CIT::make_icosphere(m, 1);
+  Signpost t(m);
+  REQUIRE(t.error_code() == CIT::OK);
+  const int vertices = t.number_of_vertices();
+  // in double precision at a corner of the face, or on an end of the edge
+  REQUIRE(t.insert_vertex_in_face(0, {{1, 1e-300, 1e-300}}) == -1);
+  REQUIRE(t.insert_vertex_on_edge(0, 1e-300) == -1);
+  // (not at the other end: 1 - 1e-17 rounds to 1, outside the precondition 0 < s < 1, and the
+  // insertion at the last double below 1 gives valid triangles)
+  REQUIRE(t.number_of_vertices() == vertices);
+  require_valid(t);
+  // on an edge of the face in double precision: refused in the face
+  REQUIRE(t.insert_vertex_in_face(0, {{0.5, 0.5, 1e-300}}) == -1);
+  REQUIRE(t.number_of_vertices() == vertices);
+  // a little further inside, the insertions go through with valid triangles
+  for(double eps : {1e-6, 1e-9, 1e-12}) {
+    const int f = 0;
+    const int v = t.insert_vertex_in_face(f, {{1, eps, eps}});
+    INFO("eps " << eps);
+    if(v == -1)
+      continue; // refused: nothing changed, checked below
+    REQUIRE(t.is_vertex_alive(v));
+  }
+  require_valid(t);
 }
 
 TEST_CASE("signpost error measurement and correction", "[signpost]") {

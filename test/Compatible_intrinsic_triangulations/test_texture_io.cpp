@@ -477,6 +477,10 @@ TEST_CASE("OBJ reader errors", "[texture_io][errors]") {
     // an edge shared by three faces
     expect_failure("non_manifold.obj", v4 + "v 1 1 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n", 8,
                    "cannot be added");
+    // two triangles that share only vertex 1: add_face() takes both (vertex 1 is on a border
+    // each time), but vertex 1 then has two fans of faces
+    expect_failure("pinched.obj", v4 + "v 1 1 1\nf 1 2 3\nf 1 4 5\n", 0,
+                   "vertex 1 is non-manifold: several fans of faces meet there");
   }
   SECTION("file-level problems") {
     expect_failure("empty.obj", "", 0, "the file has no face");

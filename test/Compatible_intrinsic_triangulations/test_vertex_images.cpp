@@ -589,6 +589,13 @@ TEST_CASE("error: snapping would produce a vertex point", "[vertex_images][error
                  "vertex point");
 }
 
+TEST_CASE("error: an edge point with weight 0 at one end", "[vertex_images][errors]") {
+  // written back it would be the single line "0 4 1": a vertex point, possibly in another face
+  expect_failure("edge_zero.txt", "0 0 0\n0 4 1\n" + valid_lines_except({0}), 1,
+                 "an edge point with weight 0 at one end is a vertex point: give it as the "
+                 "single line '0 4 1'");
+}
+
 // ------------------------------------------------------------------------------------------
 
 TEST_CASE("vertex pair consistency", "[vertex_images]") {

@@ -31,9 +31,18 @@ enum Error_code {
                                     ///< triangle, make a self-edge or a vertex of degree below
                                     ///< three, or found no way to proceed
   ERROR_NOT_COMPATIBLE,             ///< the operation needs a successfully built CIT
-  ERROR_OVERLAY_FAILED              ///< the overlay of the two meshes could not be assembled
+  ERROR_OVERLAY_FAILED,             ///< the overlay of the two meshes could not be assembled
                                     ///< (a traced intrinsic edge missed its endpoint, or the
                                     ///< crossings inside an intrinsic face are inconsistent)
+  ERROR_DISCONNECTED_MESH,          ///< the input mesh has several connected components
+  ERROR_DUPLICATE_VERTEX,           ///< the two ends of an edge of the input mesh are at one
+                                    ///< position (duplicate vertices: a zero-length edge)
+  ERROR_DEGENERATE_EDGE_LENGTHS,    ///< a face of the input mesh is so nearly flat that its edge
+                                    ///< lengths, in double precision, violate the strict
+                                    ///< triangle inequality (e.g. self-touching geometry)
+  ERROR_DEGENERATE_INSERTION        ///< a vertex (image) lies so close to an intrinsic vertex or
+                                    ///< edge that a new triangle's edge lengths would violate the
+                                    ///< strict triangle inequality
 };
 
 /// \ingroup PkgCITRef
@@ -77,6 +86,17 @@ inline const char* get_error_message(Error_code code) {
     return "No compatible intrinsic triangulation has been built";
   case ERROR_OVERLAY_FAILED:
     return "The overlay mesh could not be assembled from the traced intrinsic edges";
+  case ERROR_DISCONNECTED_MESH:
+    return "The input mesh has several connected components (one closed surface is needed)";
+  case ERROR_DUPLICATE_VERTEX:
+    return "The input mesh has an edge whose two vertices are at one position (duplicate "
+           "vertices)";
+  case ERROR_DEGENERATE_EDGE_LENGTHS:
+    return "The input mesh has a face so nearly flat that its edge lengths violate the strict "
+           "triangle inequality in double precision";
+  case ERROR_DEGENERATE_INSERTION:
+    return "A vertex image is so close to another vertex or to an edge that inserting it would "
+           "make a degenerate triangle";
   }
   return "Unknown error";
 }

@@ -358,7 +358,10 @@ public:
   /// inserts a vertex at a point of the input mesh and returns it. If the point is an input
   /// vertex, or an existing intrinsic vertex, that vertex is returned and nothing changes.
   /// The new vertex's location is the requested point exactly (when the trace from its
-  /// neighbour ends in a face touching it, which is the case up to round-off).
+  /// neighbour ends in a face touching it, which is the case up to round-off). A point that is,
+  /// in double precision, on an edge of its intrinsic face is inserted on that edge. Returns
+  /// `-1` and changes nothing if every insertion would make a triangle whose edge lengths
+  /// violate the strict triangle inequality (the point is numerically at a vertex).
   Index insert_vertex(const Surface_point& input_point) {
     return m_core.insert_input_point(input_point);
   }
@@ -367,7 +370,9 @@ public:
   Index insert_vertex(const Face_location& loc) { return insert_vertex(to_surface_point(loc)); }
 
   /// inserts a vertex at barycentric point `b` of intrinsic face `f` (1-to-3 split; the weights
-  /// are divided by their sum)
+  /// are divided by their sum). Returns `-1` and changes nothing if a new triangle's edge
+  /// lengths would violate the strict triangle inequality (the point is, in double precision,
+  /// on an edge of `f`).
   /// \pre every weight of `b` is positive
   Index insert_vertex_in_face(Index f, const std::array<double, 3>& b) {
     CGAL_precondition(b[0] > 0 && b[1] > 0 && b[2] > 0);
@@ -377,7 +382,8 @@ public:
 
   /// inserts a vertex on intrinsic edge `e` at parameter `s` along its canonical halfedge
   /// (2-to-4 split). If the edge runs along an input edge the new vertex's location is computed
-  /// exactly, without tracing. \pre 0 < s < 1
+  /// exactly, without tracing. Returns `-1` and changes nothing if a new triangle's edge lengths
+  /// would violate the strict triangle inequality. \pre 0 < s < 1
   Index insert_vertex_on_edge(Index e, double s) {
     CGAL_precondition(s > 0 && s < 1);
     return m_core.insert_on_edge(e, s);

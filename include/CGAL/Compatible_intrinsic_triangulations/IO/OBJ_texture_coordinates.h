@@ -387,13 +387,13 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
           if(p == 2)
             continue; // normal indices are ignored
           if(value < 0) {
-            const long long back = -value;
-            if(back > static_cast<long long>(defined[p]))
+            // compare without negating `value`: -LLONG_MIN overflows
+            if(value < -static_cast<long long>(defined[p]))
               return fail_at(line_number, "relative " + std::string(what[p]) + " index " +
                                               parts[p] + " refers before the first " + what[p] +
                                               " (" + std::to_string(defined[p]) +
                                               " defined so far)");
-            resolved[p] = static_cast<long long>(defined[p]) - back;
+            resolved[p] = static_cast<long long>(defined[p]) + value;
           } else {
             resolved[p] = value - 1; // checked against the final count in pass 2
           }
@@ -462,6 +462,19 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
       if(CGAL::Euler::add_face(corners, scratch) == GT::null_face())
         return fail_at(face.line, "the face cannot be added to the mesh (non-manifold edge or "
                                   "vertex, or orientation incompatible with its neighbours)");
+    }
+    // add_face() accepts a vertex where several fans of faces meet (each fan ends on the
+    // border there, and the fans are chained through the border halfedges): a manifold vertex
+    // has at most one incoming border halfedge
+    std::unordered_map<vertex_descriptor, std::size_t> border_in;
+    for(auto h : halfedges(scratch))
+      if(is_border(h, scratch))
+        ++border_in[target(h, scratch)];
+    for(std::size_t i = 0; i < vs.size(); ++i) {
+      const auto it = border_in.find(vs[i]);
+      if(it != border_in.end() && it->second > 1)
+        return fail("vertex " + std::to_string(i + 1) +
+                    " is non-manifold: several fans of faces meet there");
     }
   }
 

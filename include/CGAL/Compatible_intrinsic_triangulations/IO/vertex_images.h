@@ -253,7 +253,10 @@ inline std::string line_list(const std::vector<Vertex_image_entry>& entries) {
 ///   canonical face of that edge, not necessarily the face named in the file).
 ///
 /// Every source vertex must receive an image. Weights must be finite and in [0, 1]; the weights
-/// of edge and face points must sum to 1 within `options.weight_sum_tolerance`.
+/// of edge and face points must sum to 1 within `options.weight_sum_tolerance`. An edge point
+/// with weight 0 at one end is refused (it is the vertex point of the other end, to be given as
+/// one line of weight 1, as `write_vertex_images()` writes it), as is a face point that snapping
+/// would turn into a vertex point.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with triangle faces
 /// \tparam ImageMap a model of `WritablePropertyMap` with key type
@@ -433,22 +436,39 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
   };
 
   for(std::size_t s = 0; s < n_src; ++s) {
-    const std::vector<Entry>& group = groups[s];
-    if(group.empty())
+    const std::vector<Entry>& all_entries = groups[s];
+    if(all_entries.empty())
       return fail("missing source vertex: source vertex " + std::to_string(s) +
                   " has no image (every source vertex in [0, " + std::to_string(n_src) +
                   ") needs one)");
-    const std::size_t at = group.front().line;
+    const std::size_t at = all_entries.front().line;
     const std::string who =
-        "source vertex " + std::to_string(s) + " (" + internal::line_list(group) + "): ";
+        "source vertex " + std::to_string(s) + " (" + internal::line_list(all_entries) + "): ";
 
+    // summed in increasing order: floating-point addition is not associative, and the verdict
+    // must not depend on the order of the lines (write_vertex_images() writes corner order)
+    std::array<double, 3> sorted = {0., 0., 0.};
+    for(std::size_t k = 0; k < all_entries.size(); ++k)
+      sorted[k] = all_entries[k].weight;
+    std::sort(sorted.begin(), sorted.begin() + all_entries.size());
     double sum = 0;
-    for(const Entry& e : group)
-      sum += e.weight;
-    if(group.size() >= 2 && !(std::abs(sum - 1.) <= sum_tolerance))
+    for(std::size_t k = 0; k < all_entries.size(); ++k)
+      sum += sorted[k];
+    if(all_entries.size() >= 2 && !(std::abs(sum - 1.) <= sum_tolerance))
       return fail_at(at, who + "weights sum to " + internal::number_to_string(sum) +
                              ", not 1 (tolerance " + internal::number_to_string(sum_tolerance) +
                              ")");
+    const std::vector<Entry>& group = all_entries;
+    // an edge point with weight 0 at one end is the vertex point of the other end, which must
+    // be given as such (one line of weight 1, as write_vertex_images() writes it): as for a
+    // face point that snapping would turn into a vertex point, a vertex-to-vertex image is a
+    // decision (the pair must be mutual), not a rounding
+    if(group.size() == 2 && (group[0].weight == 0. || group[1].weight == 0.))
+      return fail_at(at, who +
+                             "an edge point with weight 0 at one end is a vertex point: give it "
+                             "as the single line '" +
+                             std::to_string(s) + " " +
+                             std::to_string(group[group[0].weight == 0. ? 1 : 0].dst) + " 1'");
 
     Location& loc = locations[s];
     if(group.size() == 1) {

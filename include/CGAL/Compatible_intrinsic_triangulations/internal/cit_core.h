@@ -513,6 +513,14 @@ public:
     }
     for(int i = 0; i < n[from]; ++i) {
       const int v = tri[to].insert_input_point(images[i]);
+      if(v == null_index) {
+        message = std::string("the image of vertex ") + std::to_string(i) + " of " +
+                  (from == 0 ? "A" : "B") +
+                  " is, in double precision, at a vertex of the intrinsic triangulation (an "
+                  "input vertex or another image): inserting it would make a degenerate "
+                  "triangle";
+        return ERROR_DEGENERATE_INSERTION;
+      }
       if(int(id[to].size()) <= v)
         id[to].resize(v + 1, -1);
       if(v < n[to]) {

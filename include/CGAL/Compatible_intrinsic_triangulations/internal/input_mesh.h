@@ -173,6 +173,11 @@ struct Input_mesh : public Input_geometry
     }
     mean_edge_length /= std::max(1, n);
 
+    // duplicate vertices: the two ends of an edge at one position (a zero-length edge)
+    for(int e = 0; e < n; ++e)
+      if(positions[T.source(2 * e)] == positions[T.target(2 * e)])
+        return ERROR_DUPLICATE_VERTEX;
+
     // degenerate faces: exact collinearity test on the input points
     typedef typename boost::property_traits<VertexPointMap>::value_type Point;
     typedef typename CGAL::Kernel_traits<Point>::Kernel K;
@@ -181,6 +186,16 @@ struct Input_mesh : public Input_geometry
       const halfedge_descriptor h = halfedge(f, g);
       if(collinear(get(vpm, source(h, g)), get(vpm, target(h, g)), get(vpm, target(next(h, g), g))))
         return ERROR_DEGENERATE_FACE;
+    }
+
+    // faces whose corners are not collinear but whose double lengths violate the strict
+    // triangle inequality (nearly flat faces, e.g. where the surface touches itself): every
+    // intrinsic operation relies on it
+    for(int f = 0; f < nf; ++f) {
+      const std::array<int, 3> h = T.face_halfedges(f);
+      const double a = T.length(h[0]), b = T.length(h[1]), c = T.length(h[2]);
+      if(!(a < b + c && b < a + c && c < a + b) || !(area_from_lengths(a, b, c) > 0))
+        return ERROR_DEGENERATE_EDGE_LENGTHS;
     }
 
     // vertices: an outgoing reference halfedge (the opposite of CGAL's incoming halfedge(v)),
@@ -204,6 +219,27 @@ struct Input_mesh : public Input_geometry
         h = T.ccw(h);
       } while(h != h0);
       T.vertex_angle_sum[v] = sum;
+    }
+    // one connected component: a search over the faces across the edges
+    {
+      std::vector<char> reached(nf, 0);
+      std::vector<int> stack(1, 0);
+      reached[0] = 1;
+      int count = 1;
+      while(!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        for(int h : T.face_halfedges(f)) {
+          const int g = T.face(h ^ 1);
+          if(!reached[g]) {
+            reached[g] = 1;
+            ++count;
+            stack.push_back(g);
+          }
+        }
+      }
+      if(count != nf)
+        return ERROR_DISCONNECTED_MESH;
     }
     total_area = 0;
     for(int f = 0; f < nf; ++f)
