@@ -9,6 +9,7 @@
 // previews (render_png.h, which must be the first inclusion of the stb headers).
 
 #ifdef CIT_HAVE_STB
+#include "cit_map_options.h"
 #include "render_png.h"
 #endif
 
@@ -25,6 +26,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -84,15 +86,39 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// ------------------------------------------------------------------------------------ Ctrl-C
+// ------------------------------------------------------------------------------------ signals
 
-// Set by the first SIGINT: the optimizer stops after its current step and every output is
-// still written. The handler restores the default one, so that a second Ctrl-C terminates.
+// The signals that ask a run to stop: Ctrl-C (SIGINT), SIGTERM (sent by `timeout`, `kill` and
+// batch schedulers such as Slurm at a time limit) and SIGHUP (a closed terminal or ssh session).
+// The first one sets `interrupted` to its number: the optimizer stops after its current step
+// and every output is still written. The handler restores the default actions, so that a
+// second signal ends the program at once.
+#ifdef SIGHUP
+const int stop_signals[] = {SIGINT, SIGTERM, SIGHUP};
+#else
+const int stop_signals[] = {SIGINT, SIGTERM};
+#endif
+
 volatile std::sig_atomic_t interrupted = 0;
 
-extern "C" void on_sigint(int) {
-  interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);
+extern "C" void on_stop_signal(int signal_number) {
+  interrupted = signal_number;
+  for(int s : stop_signals)
+    std::signal(s, SIG_DFL);
+}
+
+const char* signal_name(int signal_number) {
+  switch(signal_number) {
+  case SIGINT:
+    return "SIGINT";
+  case SIGTERM:
+    return "SIGTERM";
+#ifdef SIGHUP
+  case SIGHUP:
+    return "SIGHUP";
+#endif
+  }
+  return "a signal";
 }
 
 bool stderr_is_terminal() {
@@ -376,442 +402,9 @@ void print_stages(std::ostream& os, const Stats& st) {
 
 // ------------------------------------------------------------------------------------ options
 
-struct Options
-{
-  enum Mode { NONE, FILES, DATA_DIR, DEMO };
-  Mode mode = NONE;
-  std::string mesh_a, mesh_b, map_ab, map_ba;
-  std::string landmarks_a, landmarks_b;    // landmark input form (orbifold initialization)
-  std::vector<std::size_t> cones;          // --cones: positions in the landmark lists
-  bool low_distortion_initial_map = false; // --initial-map low-distortion
-  std::string data_dir;
-  std::vector<std::string> demos; // "genus0", "genus1"
-  std::size_t demo_faces = 2000;
-  std::string out = "cit_out";
-  long steps = -1;                     // optimizer steps; negative: until converged
-  std::string checkpoint;              // --checkpoint FILE
-  long checkpoint_every = 1;           // --checkpoint-every K
-  double laplacian_weight = -1;        // --laplacian-weight W; negative: the library default
-  bool incremental_trials = true;      // --incremental-trials on|off
-  long threads = 0;                    // --threads N; 0: all hardware threads (at most 3 used)
-  std::string resume;                  // --resume FILE
-  std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face
-  std::array<std::string, 2> texture;  // --texture-a/-b: "", "checker" or an image file
-  bool render = false;
-  bool fix_anchors = false;
-  std::string energy_flips = "after-convergence"; // --energy-flips: also always, never
-  bool quiet = false;
-  bool verbose = false;
-  bool help = false;
-};
-
-void print_help(std::ostream& os) {
-  os << R"(usage:
-  cit_map --mesh-a A --mesh-b B --map-ab AtoB.txt --map-ba BtoA.txt [options]
-  cit_map --mesh-a A --mesh-b B --landmarks-a FILE --landmarks-b FILE [--cones i,j,k[,l]]
-          [options]
-  cit_map --data-dir DIR [options]
-  cit_map --demo [genus0|genus1] [--demo-faces N] [options]
-  cit_map --help
-
-examples:
-  cit_map --demo genus1 --demo-faces 1000 --steps 20 --out out
-  cit_map --data-dir vase --steps 0 --out out      (build and check the CIT only)
-
-Builds a compatible intrinsic triangulation (CIT, Takayama 2022, Sec. 4) of two closed triangle
-meshes A and B of equal genus from the images of their vertices on each other, checks it with
-is_valid(), optimizes the map (lowers its symmetric Dirichlet energy by moving the vertex
-images, Sec. 6; see --steps), writes the optimized vertex images, the overlay of the final CIT
-(the common refinement of A and B, Sec. 5) as a pair of OBJ files, the images of the input edges
-of each mesh on the other and a JSON report.
-
-inputs (exactly one of the three forms):
-  --mesh-a FILE       mesh A (OFF, OBJ or PLY, read with CGAL::IO::read_polygon_mesh; an OBJ
-                      file with texture coordinates (vt) is read with them, per corner)
-  --mesh-b FILE       mesh B (same formats)
-  --map-ab FILE       images of A's vertices on B: lines 'src dst w' (0-based vertex indices of
-                      A and B, barycentric weight w); 1 line per vertex point, 2 per edge point,
-                      3 per face point
-  --map-ba FILE       images of B's vertices on A, same format
-  --landmarks-a FILE  instead of --map-ab/--map-ba (closed genus-0 meshes only): landmarks of A,
-                      one 0-based vertex index per line, or SHREC .vts lines 'index x y z' (the
-                      coordinates must match the vertex); the detected layout is printed. The
-                      initial vertex images come from orbifold Tutte embeddings of both meshes
-                      (4 cones, parallelogram orbifold, mean-value weights) and are written to
-                      OUT/AtoB_initial.txt and OUT/BtoA_initial.txt before the CIT is built. If
-                      no CIT builds from them, they are computed again with the conductivity
-                      updates stopped as soon as no embedding triangle is collapsed (a map
-                      more uneven, but one the CIT construction may handle)
-  --landmarks-b FILE  landmarks of B, same format; line i corresponds to line i of --landmarks-a
-  --cones i,j,k,l     positions (0-based lines) in the landmark files of the 4 landmarks used as
-                      cones, in seam order; default: all landmarks if there are 4, else chosen
-                      automatically (well-spread tips, lowest error on the other landmarks;
-                      if no CIT builds from their images, the next subsets are tried)
-  --initial-map KIND  with --landmarks-a/-b: tutte (default; the embeddings above) or
-                      low-distortion (both embeddings then minimize a conformal distortion with
-                      every landmark pulled onto its partner, from area-preserving to nearly
-                      conformal; the CIT is built from each stage until one builds without
-                      the patch repair, and the stage of lowest CIT energy is kept: all
-                      landmarks become anchors; slower, and the initial map is far more even;
-                      if no stage of any cone subset builds, the tutte images are used)
-  --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
-                      if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
-                      plus DIR/AtoB.txt and DIR/BtoA.txt
-  --demo [KIND]       a built-in generated pair with analytic vertex images (demo_pairs.h):
-                      genus0 (ellipsoid / bumpy ellipsoid) or genus1 (two different tori). Without
-                      KIND both run one after the other, in OUT/genus0 and OUT/genus1.
-  --demo-faces N      approximate number of faces of each demo mesh (default 2000, at least 20)
-
-options:
-  --out DIR           output directory (default cit_out), created if needed. Refused if DIR is an
-                      input file or if a file written into DIR would overwrite an input file.
-  --fix-anchors       keep vertex-to-vertex image pairs merged (anchors) instead of splitting them
-                      (always on with --landmarks-a/-b: the cones become anchors)
-  --steps N           optimize the map after the CIT is built (paper Sec. 6) for at most N
-                      accepted steps; default: until converged; 0: build the CIT only. A
-                      progress line per step goes to stderr (unless --quiet). Ctrl-C stops
-                      after the current step and still writes every output (a second Ctrl-C
-                      terminates at once)
-  --incremental-trials on|off  when a line-search trial's CIT cannot be built from its images,
-                      move the images inside the current CIT instead (on, the default), or
-                      count the step infeasible as the reference does (off)
-  --laplacian-weight W  initial weight of the Laplacian preconditioner (default 1 on the
-                      surfaces scaled to area 1; the reference implementation uses 1e9, which
-                      makes the first hundred steps nearly pure Laplacian smoothing)
-  --energy-flips WHEN  when the CIT's connectivity gets energy-lowering flips after the paper's
-                      max-min-angle flips (corresponding edges flipped while that lowers the
-                      energy of their two faces; see the manual): after-convergence (default:
-                      the optimizer converges with the paper's connectivity, then goes on with
-                      them), always (the initial CIT too; rebuilds the final CIT of a run whose
-                      report has optimization.energy_flips_from_step from its optimized
-                      images, with --steps 0) or never (the paper's connectivity throughout)
-  --threads N         threads of the CIT build and the optimizer (the two models are
-                      processed at once where they can, the line-search builds run in
-                      parallel; results do not depend on N). Default: the hardware threads
-  --checkpoint FILE   save the whole optimizer state to FILE every K accepted steps and at the
-                      end (temporary file + rename: FILE is never left half written)
-  --checkpoint-every K  steps between checkpoints (default 1)
-  --resume FILE       continue the optimization saved in FILE by a run on the same inputs: the
-                      CIT is rebuilt from the saved images and the continued run takes the
-                      steps the uninterrupted run would have taken (--steps counts both runs).
-                      FILE may also be the --checkpoint file of the continued run
-  --uv-atlas-a KIND   generate texture coordinates on A (replacing those of its file, if any):
-                      cylindrical, spherical (around a principal axis) or per-face (every face
-                      its own chart, every edge a seam); see uv_atlas.h
-  --uv-atlas-b KIND   the same for B
-  --texture-a IMG     the texture image of A: write DIR/overlay_AonB.mtl with map_Kd IMG
-                      (relative to DIR when possible), so that a viewer shows A's texture on B.
-                      IMG = checker: DIR/checker.png, a 16 x 16 checkerboard (needs stb). A must
-                      have texture coordinates
-  --texture-b IMG     the same for B's texture on A (DIR/overlay_BonA.mtl)
-  --render            write DIR/preview_BonA.png and DIR/preview_AonB.png (needs stb)
-  --quiet             print nothing on stdout (errors still go to stderr)
-  --verbose           also print the inputs, the vertex-image statistics and the per-stage
-                      counters and times of the CIT construction
-  --help, -h          print this help and exit
-
-output files (in DIR):
-  report.json         always written once DIR is accepted, also on failure:
-                        status             "ok" | "cit_failed" | "overlay_failed" | "input_error"
-                        message            empty on success, else what went wrong
-                        input.a, input.b   file, vertices, edges, faces, genus = (2 - V + E - F) / 2,
-                                           texture_coordinates ("file", the atlas kind or null)
-                        input.map_ab/ba    file and vertex/edge/face/snapped image counts
-                        input.demo         description of the generated pair (--demo only)
-                        options            fix_anchors, energy_flips, steps (-1: until
-                                           converged),
-                                           uv_atlas_a/b, texture_a/b, render
-                        initialization     landmark input only: orbifold type, weights, cones
-                                           (positions and vertices), chosen automatically,
-                                           flipped and collapsed embedding triangles, unlocated
-                                           points, seconds (null otherwise)
-                        landmark_error     landmark input only: mean and max distance between
-                                           each non-cone landmark's image and its partner,
-                                           relative to the bounding-box diagonal (both
-                                           directions)
-                        cit                vertices, edges, faces (per side, equal on success),
-                                           incompatible_edges, incompatible_patches (faces_a,
-                                           faces_b, vertices: mesh, vertex; on failure),
-                                           merged_vertices, anchors,
-                                           moved_vertices, min_angle_deg, valid,
-                                           validation_message, error (code, message)
-                        energy.initial     symmetric Dirichlet energy (>= 4, both surfaces scaled to
-                                           area 1); null if no CIT was built
-                        energy.final       the energy of the final (optimized) CIT, whose overlay
-                                           is written; equal to energy.initial with --steps 0
-                        optimization       steps (accepted), converged, status ("converged" |
-                                           "max_steps" | "cancelled" | "not_compatible"),
-                                           mode_switches, cit_builds (line-search trials),
-                                           cit_builds_failed (trials without a CIT),
-                                           history_resets, transport_failures (frame transports
-                                           that fell back to the identity),
-                                           energy_flips_from_step (the step after which the
-                                           CIT has energy flips, null if it had none then) and
-                                           energy_before_energy_flips (the energy there),
-                                           step_seconds_median; null with --steps 0 or if no CIT
-                                           was built
-                        overlay            status ("ok" | "failed"), message, build_s (seconds
-                                           to build the overlay), polygons, vertices, area_a,
-                                           area_b (sums of the polygon areas at the positions on
-                                           A and on B: the areas of A and B); null if no valid
-                                           CIT was built
-                        timing_s           generate (--demo), read, build, validate, optimize
-                                           (null with --steps 0), overlay (building it and
-                                           writing its files), render (--render), total
-                        stages             every counter and time of Initialization_statistics
-  energy.csv          unless --steps 0: 'step,energy,step_size,mode,seconds', row 0 the initial
-                      state, then one row per accepted step (mode second or first, seconds since
-                      the start of the optimization); flushed after every row
-  AtoB_optimized.txt, BtoA_optimized.txt
-                      unless --steps 0: the vertex images of the optimized map (the current
-                      images of the final CIT), in the --map-ab/--map-ba format, full precision
-  overlay_BonA.obj    the overlay polygons at their positions on A (A's input coordinates), with
-                      per-corner texture coordinates (vt) of B carried over through the map when
-                      B has them (seams of B's atlas stay seams); mtllib/usemtl with --texture-b
-  overlay_AonB.obj    the same polygons at their positions on B, with A's texture coordinates.
-                      Both files have the same vertex list and the same polygon list, in the same
-                      order (one polygon per overlay face, counterclockwise), full precision
-  overlay_BonA.mtl    with --texture-b (overlay_AonB.mtl with --texture-a): the material with
-                      the texture image; checker.png with the texture 'checker'
-  edges_AonB.ply      the images of A's input edges on B: ASCII PLY, element vertex (double x, y,
-                      z; polylines share the vertices of equal positions), element edge (int vertex1,
-                      vertex2), each edge image a polyline of consecutive edges
-  edges_BonA.ply      the images of B's input edges on A
-  preview_BonA.png, preview_AonB.png
-                      with --render: the overlay on A with B's texture (the image of
-                      --texture-b, else a checkerboard; plain grey if B has no texture
-                      coordinates), and on B with A's; two opposite views side by side, looking
-                      along the shortest side of the bounding box, the longest side up
-  A.off, B.off, AtoB.txt, BtoA.txt
-                      --demo only: the generated meshes and vertex images, so that
-                        cit_map --mesh-a DIR/A.off --mesh-b DIR/B.off \
-                                --map-ab DIR/AtoB.txt --map-ba DIR/BtoA.txt
-                      reruns the same computation (the demo itself reads these files back)
-  With --demo and no KIND, DIR/genus0/ and DIR/genus1/ hold the files above, and DIR/report.json
-  holds the overall status and both reports under "runs".
-
-stdout: one summary line per CIT (unless --quiet); with --verbose, the details above.
-stderr: errors, naming the file and the line or the element at fault; unless --quiet, one
-  progress line per optimizer step ('step K  energy E  step size S  mode second|first  elapsed
-  T s  ~R s left', the estimate only with --steps N), updated in place on a terminal.
-
-exit status:
-  0   a valid CIT was built
-  1   the inputs were read but no valid CIT could be built, or its overlay failed (report.json
-      says why: status "cit_failed" or "overlay_failed")
-  2   bad command line, bad input (unreadable or invalid mesh, malformed or inconsistent vertex
-      images, genus mismatch), or an output directory that cannot be used
-)";
-}
-
-bool parse_count(const std::string& s, long& value) {
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  const auto r = std::from_chars(first, last, value);
-  return r.ec == std::errc() && r.ptr == last && value >= 0;
-}
-
-// Parses the command line; returns an error message or an empty string.
-std::string parse_arguments(int argc, char** argv, Options& o) {
-  bool files_given = false;
-  auto set_mode = [&](Options::Mode m) -> std::string {
-    if(o.mode != Options::NONE && o.mode != m)
-      return "--mesh-a/--mesh-b/--map-ab/--map-ba, --data-dir and --demo are exclusive";
-    o.mode = m;
-    return std::string();
-  };
-  for(int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](std::string& target) -> std::string {
-      if(i + 1 >= argc)
-        return "option " + arg + " needs a value";
-      target = argv[++i];
-      if(target.empty())
-        return "option " + arg + " needs a non-empty value";
-      return std::string();
-    };
-    // an option with the two values `first` and `second`: `flag` becomes whether it is `yes`
-    auto two_way = [&](const char* first, const char* second, const char* yes,
-                       bool& flag) -> std::string {
-      std::string v;
-      std::string e = value(v);
-      if(!e.empty())
-        return e;
-      if(v != first && v != second)
-        return arg + " expects " + first + " or " + second + ", got '" + v + "'";
-      flag = v == yes;
-      return std::string();
-    };
-    std::string error;
-    if(arg == "--help" || arg == "-h") {
-      o.help = true;
-    } else if(arg == "--mesh-a" || arg == "--mesh-b" || arg == "--map-ab" || arg == "--map-ba") {
-      std::string& target = arg == "--mesh-a"   ? o.mesh_a
-                            : arg == "--mesh-b" ? o.mesh_b
-                            : arg == "--map-ab" ? o.map_ab
-                                                : o.map_ba;
-      error = value(target);
-      if(error.empty())
-        error = set_mode(Options::FILES);
-      files_given = true;
-    } else if(arg == "--landmarks-a" || arg == "--landmarks-b") {
-      error = value(arg == "--landmarks-a" ? o.landmarks_a : o.landmarks_b);
-      if(error.empty())
-        error = set_mode(Options::FILES);
-      files_given = true;
-    } else if(arg == "--cones") {
-      std::string v;
-      error = value(v);
-      std::size_t start = 0;
-      while(error.empty() && start <= v.size()) {
-        const std::size_t comma = std::min(v.find(',', start), v.size());
-        long c = 0;
-        if(!parse_count(v.substr(start, comma - start), c))
-          error = "--cones expects comma-separated landmark positions (0-based), got '" + v + "'";
-        o.cones.push_back(std::size_t(c));
-        start = comma + 1;
-      }
-    } else if(arg == "--initial-map") {
-      error = two_way("tutte", "low-distortion", "low-distortion", o.low_distortion_initial_map);
-    } else if(arg == "--data-dir") {
-      error = value(o.data_dir);
-      if(error.empty())
-        error = set_mode(Options::DATA_DIR);
-    } else if(arg == "--demo") {
-      error = set_mode(Options::DEMO);
-      if(error.empty() && i + 1 < argc && argv[i + 1][0] != '-') {
-        const std::string kind = argv[++i];
-        if(kind != "genus0" && kind != "genus1")
-          error = "unknown demo '" + kind + "' (expected genus0 or genus1)";
-        else
-          o.demos.assign(1, kind);
-      }
-    } else if(arg == "--demo-faces") {
-      std::string v;
-      long n = 0;
-      error = value(v);
-      if(error.empty() && (!parse_count(v, n) || n < 20))
-        error = "--demo-faces expects an integer >= 20, got '" + v + "'";
-      o.demo_faces = std::size_t(n);
-    } else if(arg == "--out") {
-      error = value(o.out);
-    } else if(arg == "--steps") {
-      std::string v;
-      error = value(v);
-      if(error.empty() && !parse_count(v, o.steps))
-        error = "--steps expects a non-negative integer, got '" + v + "'";
-    } else if(arg == "--laplacian-weight") {
-      std::string v;
-      error = value(v);
-      if(error.empty()) {
-        char* end = nullptr;
-        o.laplacian_weight = std::strtod(v.c_str(), &end);
-        if(v.empty() || *end != '\0' || !std::isfinite(o.laplacian_weight) ||
-           o.laplacian_weight < 0)
-          error = "--laplacian-weight expects a non-negative number, got '" + v + "'";
-      }
-    } else if(arg == "--incremental-trials") {
-      error = two_way("on", "off", "on", o.incremental_trials);
-    } else if(arg == "--threads") {
-      std::string v;
-      error = value(v);
-      if(error.empty() && (!parse_count(v, o.threads) || o.threads < 1))
-        error = "--threads expects a positive integer, got '" + v + "'";
-    } else if(arg == "--checkpoint" || arg == "--resume") {
-      error = value(arg == "--checkpoint" ? o.checkpoint : o.resume);
-    } else if(arg == "--checkpoint-every") {
-      std::string v;
-      error = value(v);
-      if(error.empty() && (!parse_count(v, o.checkpoint_every) || o.checkpoint_every < 1))
-        error = "--checkpoint-every expects a positive integer, got '" + v + "'";
-    } else if(arg == "--uv-atlas-a" || arg == "--uv-atlas-b") {
-      std::string& kind = o.uv_atlas[arg == "--uv-atlas-a" ? 0 : 1];
-      error = value(kind);
-      if(error.empty() && kind != "cylindrical" && kind != "spherical" && kind != "per-face")
-        error = "unknown atlas '" + kind + "' for " + arg +
-                " (expected cylindrical, spherical or per-face)";
-    } else if(arg == "--texture-a" || arg == "--texture-b") {
-      std::string& image = o.texture[arg == "--texture-a" ? 0 : 1];
-      error = value(image);
-      std::error_code ec;
-      if(error.empty() && image != "checker") {
-        if(!fs::is_regular_file(image, ec))
-          error = arg + " " + image + ": no such image file";
-        else if(std::any_of(image.begin(), image.end(),
-                            [](unsigned char c) { return std::isspace(c) != 0; }))
-          error = arg + " " + image + ": the path contains whitespace (MTL files cannot hold it)";
-      }
-    } else if(arg == "--render") {
-      o.render = true;
-    } else if(arg == "--fix-anchors") {
-      o.fix_anchors = true;
-    } else if(arg == "--energy-flips") {
-      error = value(o.energy_flips);
-      if(error.empty() && o.energy_flips != "after-convergence" && o.energy_flips != "always" &&
-         o.energy_flips != "never")
-        error = "unknown --energy-flips '" + o.energy_flips +
-                "' (expected after-convergence, always or never)";
-    } else if(arg == "--quiet") {
-      o.quiet = true;
-    } else if(arg == "--verbose") {
-      o.verbose = true;
-    } else {
-      error = "unknown argument '" + arg + "'";
-    }
-    if(!error.empty())
-      return error;
-  }
-  if(o.help)
-    return std::string();
-  if(o.quiet && o.verbose)
-    return "--quiet and --verbose are exclusive";
-  if(o.mode == Options::NONE)
-    return "no input: give --mesh-a/--mesh-b/--map-ab/--map-ba, --data-dir or --demo";
-  const bool landmarks = !o.landmarks_a.empty() || !o.landmarks_b.empty();
-  if(!o.cones.empty() && !landmarks)
-    return "--cones needs --landmarks-a and --landmarks-b";
-  if(landmarks && (!o.map_ab.empty() || !o.map_ba.empty()))
-    return "--landmarks-a/--landmarks-b and --map-ab/--map-ba are exclusive";
-  if(files_given && landmarks) {
-    const std::pair<const char*, const std::string*> required[] = {
-        {"--mesh-a", &o.mesh_a},
-        {"--mesh-b", &o.mesh_b},
-        {"--landmarks-a", &o.landmarks_a},
-        {"--landmarks-b", &o.landmarks_b}};
-    for(const auto& r : required)
-      if(r.second->empty())
-        return std::string("missing ") + r.first +
-               " (landmark inputs need --mesh-a, --mesh-b, --landmarks-a and --landmarks-b)";
-  } else if(files_given) {
-    const std::pair<const char*, const std::string*> required[] = {{"--mesh-a", &o.mesh_a},
-                                                                   {"--mesh-b", &o.mesh_b},
-                                                                   {"--map-ab", &o.map_ab},
-                                                                   {"--map-ba", &o.map_ba}};
-    for(const auto& r : required)
-      if(r.second->empty())
-        return std::string("missing ") + r.first +
-               " (explicit inputs need --mesh-a, --mesh-b, "
-               "--map-ab and --map-ba)";
-  }
-  if(o.mode == Options::DEMO && o.demos.empty())
-    o.demos = {"genus0", "genus1"};
-  if(o.mode != Options::DEMO && o.demo_faces != 2000)
-    return "--demo-faces needs --demo";
-  if((!o.checkpoint.empty() || !o.resume.empty()) && o.demos.size() > 1)
-    return "--checkpoint and --resume need a single pair (--demo genus0 or --demo genus1)";
-  if((!o.checkpoint.empty() || !o.resume.empty()) && o.steps == 0)
-    return "--checkpoint and --resume need optimizer steps (not --steps 0)";
-#ifndef CIT_HAVE_STB
-  const char* const no_stb = " needs stb, but cit_map was built without it (install libstb-dev "
-                             "and reconfigure with CMake)";
-  if(o.render)
-    return std::string("--render") + no_stb;
-  for(int s = 0; s < 2; ++s)
-    if(o.texture[s] == "checker")
-      return std::string(s == 0 ? "--texture-a" : "--texture-b") + " checker" + no_stb;
-#endif
-  return std::string();
-}
+using cit_map_options::Options;
+using cit_map_options::parse_arguments;
+using cit_map_options::print_help;
 
 // ------------------------------------------------------------------------------------ paths
 
@@ -876,6 +469,69 @@ struct Run_result
   Json report;
 };
 
+// Why a file that CGAL::IO::read_polygon_mesh() refuses is not a surface: read as a polygon
+// soup, the first non-manifold edge (more than two faces), non-manifold vertex (faces in several
+// fans) or edge traversed twice in one direction (inconsistent orientation), by vertex indices
+// of the file (0-based); "malformed file" if even the soup cannot be read.
+std::string soup_problem(const std::string& file) {
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if(!CGAL::IO::read_polygon_soup(file, points, polygons) || polygons.empty())
+    return "malformed file";
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;   // face sides per direction
+  std::map<std::pair<std::size_t, std::size_t>, int> undirected; // faces per edge
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> link(points.size());
+  for(const std::vector<std::size_t>& f : polygons)
+    for(std::size_t k = 0; k < f.size(); ++k) {
+      const std::size_t a = f[k], b = f[(k + 1) % f.size()], c = f[(k + 2) % f.size()];
+      if(a >= points.size() || b >= points.size() || c >= points.size())
+        return "a face refers to a missing vertex";
+      ++directed[{a, b}];
+      ++undirected[{std::min(a, b), std::max(a, b)}];
+      link[b].push_back({a, c}); // the corner at b joins its neighbours a and c
+    }
+  for(const auto& e : undirected)
+    if(e.second > 2)
+      return "non-manifold edge: " + std::to_string(e.second) +
+             " faces share the edge of vertices " + std::to_string(e.first.first) + " and " +
+             std::to_string(e.first.second);
+  for(const auto& e : directed)
+    if(e.second > 1)
+      return "inconsistent orientation: two faces traverse the edge from vertex " +
+             std::to_string(e.first.first) + " to vertex " + std::to_string(e.first.second) +
+             " in the same direction";
+  // the fans around each vertex: its corners, joined where they share a neighbour
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    const auto& corners = link[v];
+    if(corners.size() < 2)
+      continue;
+    std::vector<std::size_t> parent(corners.size());
+    for(std::size_t i = 0; i < parent.size(); ++i)
+      parent[i] = i;
+    auto root = [&](std::size_t x) {
+      while(parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::map<std::size_t, std::size_t> corner_of_neighbour;
+    for(std::size_t i = 0; i < corners.size(); ++i)
+      for(std::size_t u : {corners[i].first, corners[i].second}) {
+        const auto it = corner_of_neighbour.find(u);
+        if(it == corner_of_neighbour.end())
+          corner_of_neighbour[u] = i;
+        else
+          parent[root(i)] = root(it->second);
+      }
+    std::size_t fans = 0;
+    for(std::size_t i = 0; i < corners.size(); ++i)
+      fans += root(i) == i ? 1 : 0;
+    if(fans > 1)
+      return "non-manifold vertex " + std::to_string(v) + ": " + std::to_string(fans) +
+             " fans of faces meet there";
+  }
+  return "not an oriented 2-manifold surface";
+}
+
 // Reads a mesh; returns an error message or an empty string. An OBJ file with texture
 // coordinates (vt) is read with them, into the halfedge map "h:cit_uv" (`has_uv`); any other
 // file is read with CGAL::IO::read_polygon_mesh.
@@ -905,8 +561,7 @@ std::string read_mesh(const std::string& file, Mesh& mesh, bool& has_uv) {
     mesh.clear(); // also removes "h:cit_uv"; read again below as any other file
   }
   if(!CGAL::IO::read_polygon_mesh(file, mesh))
-    return file + ": cannot read a polygon mesh (malformed file, or not an oriented 2-manifold "
-                  "surface)";
+    return file + ": cannot read a polygon mesh (" + soup_problem(file) + ")";
   return std::string();
 }
 
@@ -930,6 +585,72 @@ std::string genus_string(const Mesh& m) {
       2 - (long long)num_vertices(m) + (long long)num_edges(m) - (long long)num_faces(m);
   return twice_genus % 2 == 0 ? std::to_string(twice_genus / 2)
                               : std::to_string(double(twice_genus) / 2);
+}
+
+// the number of vertices at each position of `m`
+std::map<std::array<double, 3>, int> vertices_per_position(const Mesh& m) {
+  std::map<std::array<double, 3>, int> count;
+  for(Mesh::Vertex_index v : m.vertices()) {
+    const K::Point_3& p = m.point(v);
+    ++count[{{p.x(), p.y(), p.z()}}];
+  }
+  return count;
+}
+
+// Details for the message of an input mesh that the CIT refuses: the number of connected
+// components of a disconnected mesh; for a mesh with boundary, how many boundary edges it has and
+// how many of their vertices share their position with another vertex (an unwelded seam).
+std::string mesh_problem_details(const Mesh& m, CIT::Error_code ec) {
+  if(ec == CIT::ERROR_DISCONNECTED_MESH) {
+    std::vector<std::size_t> parent(m.number_of_vertices() + m.number_of_removed_vertices());
+    for(std::size_t i = 0; i < parent.size(); ++i)
+      parent[i] = i;
+    auto root = [&](std::size_t x) {
+      while(parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for(Mesh::Edge_index e : m.edges())
+      parent[root(std::size_t(m.vertex(e, 0)))] = root(std::size_t(m.vertex(e, 1)));
+    std::size_t components = 0;
+    for(Mesh::Vertex_index v : m.vertices())
+      components += root(std::size_t(v)) == std::size_t(v) ? 1 : 0;
+    // a non-manifold vertex in the file is split by the reader into duplicates, one per
+    // component that meets there
+    const std::map<std::array<double, 3>, int> count = vertices_per_position(m);
+    std::size_t shared = 0;
+    for(const auto& pc : count)
+      shared += pc.second > 1 ? 1 : 0;
+    std::string details = " (" + std::to_string(components) + " connected components";
+    if(shared > 0)
+      details += "; " + std::to_string(shared) +
+                 " positions hold several vertices: non-manifold vertices of the file, split "
+                 "by the reader?";
+    return details + ")";
+  }
+  if(ec == CIT::ERROR_NOT_CLOSED) {
+    std::size_t border_edges = 0;
+    std::vector<Mesh::Vertex_index> border_vertices;
+    for(Mesh::Halfedge_index h : m.halfedges())
+      if(m.is_border(h)) {
+        ++border_edges;
+        border_vertices.push_back(m.target(h));
+      }
+    const std::map<std::array<double, 3>, int> count = vertices_per_position(m);
+    std::size_t shared = 0;
+    for(Mesh::Vertex_index v : border_vertices) {
+      const K::Point_3& p = m.point(v);
+      shared += count.at({{p.x(), p.y(), p.z()}}) > 1 ? 1 : 0;
+    }
+    std::string details = " (" + std::to_string(border_edges) + " boundary edges";
+    if(shared > 0)
+      details += "; " + std::to_string(shared) +
+                 " of their vertices share their position with another vertex: an unwelded "
+                 "seam? Merge the duplicate vertices, e.g. with "
+                 "CGAL::Polygon_mesh_processing::stitch_borders()";
+    return details + ")";
+  }
+  return std::string();
 }
 
 Json images_to_json(const std::string& file, const CIT::IO::Vertex_image_read_result& r) {
@@ -1402,6 +1123,7 @@ Run_result run_pair(const Pair_inputs& in,
                         (side == 0 ? in.mesh_a : in.mesh_b) + "): " + CIT::get_error_message(ec);
     if(ec == CIT::ERROR_GENUS_MISMATCH)
       error += " (A: genus " + genus_string(a) + ", B: genus " + genus_string(b) + ")";
+    error += mesh_problem_details(side == 0 ? a : b, ec);
     timing["read"] = seconds_since(t);
     return finish(EXIT_BAD_INPUT, "input_error", error);
   }
@@ -1789,8 +1511,8 @@ Run_result run_pair(const Pair_inputs& in,
     const double seconds_optimize = seconds_since(t);
     timing["optimize"] = seconds_optimize;
     if(r.status == CIT::Optimization_report::CANCELLED && interrupted != 0 && !opt.quiet)
-      std::cerr << program << ": " << prefix << "interrupted after step " << r.steps
-                << "; writing the outputs\n";
+      std::cerr << program << ": " << prefix << "interrupted by " << signal_name(interrupted)
+                << " after step " << r.steps << "; writing the outputs\n";
     final_energy = cit.energy();
     Json& o = report["optimization"];
     o = Json::object();
@@ -1974,8 +1696,10 @@ int main(int argc, char** argv) {
     return EXIT_OK;
   }
 
+  // without optimizer steps there is no step to finish: the signals keep their default action
   if(opt.steps != 0)
-    std::signal(SIGINT, on_sigint);
+    for(int s : stop_signals)
+      std::signal(s, on_stop_signal);
 
   const fs::path out = opt.out;
   if(opt.mode == Options::FILES) {
@@ -2028,6 +1752,11 @@ int main(int argc, char** argv) {
       message += (message.empty() ? "" : "; ") + kind + ": " +
                  (r.status.empty() ? std::string("input_error") : r.status);
     runs[kind] = r.report;
+    if(interrupted != 0) { // the pairs after this one are not started
+      message += std::string(message.empty() ? "" : "; ") + "interrupted by " +
+                 signal_name(interrupted) + " after " + kind;
+      break;
+    }
   }
   summary["status"] = exit_code == EXIT_OK           ? "ok"
                       : exit_code == EXIT_CIT_FAILED ? "cit_failed"

@@ -31,9 +31,9 @@ cit_add_test(test_overlay)
 # directory is added after this one, so the guard is the option, not if(TARGET cit_map);
 # $<TARGET_FILE:cit_map> is resolved at generation time.
 if(CIT_BUILD_EXAMPLES)
-  foreach(case help demo missing_mesh malformed_map cit_failed data_dir out_is_input landmarks
+  foreach(case help demo missing_mesh malformed_map bad_meshes cit_failed data_dir out_is_input landmarks
                landmarks_fallback bad_landmarks overlay texture render optimize resume energy_flips
-               interrupt)
+               interrupt terminate hangup second_signal)
     add_test(NAME cit_map:${case}
              COMMAND ${CMAKE_COMMAND} -DCIT_MAP=$<TARGET_FILE:cit_map>
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cit_map_tests -DCASE=${case}
@@ -46,3 +46,8 @@ cit_add_test(test_orbifold)
 cit_add_test(test_energy)
 cit_add_test(test_optimization)
 cit_add_test(test_texture_io)
+cit_add_test(test_stress)
+# the stress test also runs cit_map on some of its damaged image sets, when it is built
+if(CIT_BUILD_EXAMPLES)
+  target_compile_definitions(test_stress PRIVATE CIT_MAP_EXECUTABLE="$<TARGET_FILE:cit_map>")
+endif()

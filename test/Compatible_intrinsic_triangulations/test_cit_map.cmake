@@ -238,6 +238,38 @@ elseif(CASE STREQUAL "malformed_map")
   run(2 --demo --incremental-trials maybe)
   expect_match("${err}" "--incremental-trials expects on or off, got 'maybe'" "stderr")
 
+elseif(CASE STREQUAL "bad_meshes")
+  # meshes that cannot give a CIT, each refused with a message that says what it is (exit 2)
+  make_pair()
+  set(tetra_faces "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  # two tetrahedra: two connected components (not a genus mismatch)
+  file(WRITE "${dir}/two.off" "OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                              "3 0 0\n4 0 0\n3 1 0\n3 0 1\n${tetra_faces}"
+                              "3 4 6 5\n3 4 5 7\n3 4 7 6\n3 5 6 7\n")
+  # two tetrahedra that share a vertex (non-manifold there)
+  file(WRITE "${dir}/pinched.off" "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                  "-1 0 0\n0 -1 0\n0 0 -1\n${tetra_faces}"
+                                  "3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n")
+  # a tetrahedron with one face missing
+  file(WRITE "${dir}/open.off" "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                               "3 0 2 1\n3 0 1 3\n3 0 3 2\n")
+  # two vertices of an edge at one position
+  file(WRITE "${dir}/duplicate.off" "OFF\n4 4 0\n0 0 0\n0 0 0\n0 1 0\n0 0 1\n${tetra_faces}")
+  # a face that is not flat but too flat for double lengths: sides 1, 0.5, 0.5 after rounding
+  file(WRITE "${dir}/flat.off" "OFF\n4 4 0\n0 0 0\n1 0 0\n0.5 1e-17 0\n0.5 0.3 1\n"
+                               "${tetra_faces}")
+  foreach(bad two pinched open duplicate flat)
+    run(2 --mesh-a "${dir}/${bad}.off" --mesh-b "${pair}/B.off" --map-ab "${pair}/AtoB.txt"
+        --map-ba "${pair}/BtoA.txt" --out "${dir}/out_${bad}")
+    set(err_${bad} "${err}")
+    expect_status("${dir}/out_${bad}/report.json" input_error)
+  endforeach()
+  expect_match("${err_two}" "side A \\(.*two\\.off\\): The input mesh has several connected components.*\\(2 connected components\\)" "stderr")
+  expect_match("${err_pinched}" "pinched\\.off: cannot read a polygon mesh \\(non-manifold vertex 0: 2 fans of faces meet there\\)" "stderr")
+  expect_match("${err_open}" "open\\.off\\): The input mesh is not closed.*\\(3 boundary edges\\)" "stderr")
+  expect_match("${err_duplicate}" "duplicate\\.off\\): .*duplicate vertices" "stderr")
+  expect_match("${err_flat}" "flat\\.off\\): .*strict triangle inequality" "stderr")
+
 elseif(CASE STREQUAL "cit_failed")
   # B with every face reversed: the images now reverse orientation, no CIT exists (exit 1)
   make_pair()
@@ -553,26 +585,35 @@ elseif(CASE STREQUAL "optimize")
     expect_same_energy("${reloaded}" "${final}" "reloaded optimized images")
   endif()
 
-elseif(CASE STREQUAL "interrupt")
-  # Ctrl-C (SIGINT, sent by coreutils' timeout) during an optimization that would run much
-  # longer: cit_map stops after the current step, writes every output and exits with 0
+elseif(CASE STREQUAL "interrupt" OR CASE STREQUAL "terminate" OR CASE STREQUAL "hangup")
+  # Ctrl-C (SIGINT), SIGTERM (what timeout and batch schedulers send at a time limit) or SIGHUP,
+  # sent by coreutils' timeout during an optimization that would run much longer: cit_map stops
+  # after the current step, writes every output and exits with 0
   find_program(TIMEOUT timeout)
   if(NOT TIMEOUT)
-    message(STATUS "SKIPPED: no timeout program to send SIGINT")
+    message(STATUS "SKIPPED: no timeout program to send the signal")
     return()
   endif()
+  if(CASE STREQUAL "interrupt")
+    set(signal INT)
+  elseif(CASE STREQUAL "terminate")
+    set(signal TERM)
+  else()
+    set(signal HUP)
+  endif()
   # --foreground: without it timeout signals the child and then its whole process group, so
-  # that cit_map can get two SIGINTs, and the second one terminates it (by design)
-  execute_process(COMMAND "${TIMEOUT}" --foreground --preserve-status -s INT 4 "${CIT_MAP}"
+  # that cit_map can get two signals, and the second one terminates it (by design)
+  execute_process(COMMAND "${TIMEOUT}" --foreground --preserve-status -s ${signal} 4 "${CIT_MAP}"
                           --demo genus1
                           --demo-faces 4000 --out "${dir}/out"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message(STATUS "timeout -s INT 4 cit_map --demo genus1 --demo-faces 4000\n  -> exit ${rc}\n"
+  message(STATUS "timeout -s ${signal} 4 cit_map --demo genus1 --demo-faces 4000\n  -> exit ${rc}\n"
                  "  stdout: ${out}\n  stderr: ${err}")
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "expected exit status 0 after SIGINT, got ${rc}")
+    message(FATAL_ERROR "expected exit status 0 after SIG${signal}, got ${rc}")
   endif()
-  expect_match("${err}" "interrupted after step [0-9]+; writing the outputs" "stderr")
+  expect_match("${err}" "interrupted by SIG${signal} after step [0-9]+; writing the outputs"
+               "stderr")
   set(o "${dir}/out")
   expect_status("${o}/report.json" ok)
   expect_files("${o}" energy.csv AtoB_optimized.txt BtoA_optimized.txt overlay_BonA.obj
@@ -580,7 +621,8 @@ elseif(CASE STREQUAL "interrupt")
   if(NOT CMAKE_VERSION VERSION_LESS 3.19)
     json_get(status "${o}/report.json" optimization status)
     json_get(steps "${o}/report.json" optimization steps)
-    if(NOT status STREQUAL "cancelled" OR steps LESS 1)
+    # on a loaded machine the signal can come before the first step ends: 0 steps, cancelled
+    if(NOT status STREQUAL "cancelled" OR NOT steps MATCHES "^[0-9]+$")
       message(FATAL_ERROR "optimization: status ${status} after ${steps} steps")
     endif()
     file(STRINGS "${o}/energy.csv" rows)
@@ -589,6 +631,25 @@ elseif(CASE STREQUAL "interrupt")
     if(NOT n EQUAL expected_rows)
       message(FATAL_ERROR "energy.csv has ${n} lines for ${steps} steps")
     endif()
+  endif()
+
+elseif(CASE STREQUAL "second_signal")
+  # a second signal ends cit_map at once: SIGTERM twice, 0.2 s apart (two signals sent together
+  # could merge into one pending signal), during a run that would take minutes and whose
+  # current step, or initialization, and outputs take longer than that
+  find_program(SH sh)
+  if(NOT SH)
+    message(STATUS "SKIPPED: no sh to send the signals")
+    return()
+  endif()
+  execute_process(COMMAND "${SH}" -c "\"$0\" --demo genus1 --demo-faces 20000 --out \"$1\" & \
+pid=$!; sleep 2; kill -TERM $pid; sleep 0.2; kill -TERM $pid; wait $pid" "${CIT_MAP}"
+                          "${dir}/out"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "two SIGTERMs -> exit ${rc}\n  stderr: ${err}")
+  # sh reports a child killed by signal 15 as 128 + 15
+  if(NOT rc EQUAL 143)
+    message(FATAL_ERROR "expected exit status 143 (terminated by SIGTERM), got ${rc}")
   endif()
 
 elseif(CASE STREQUAL "energy_flips")
@@ -656,6 +717,16 @@ elseif(CASE STREQUAL "resume")
   run(2 --demo genus1 --demo-faces 300 --steps 4 --resume "${dir}/broken.txt"
       --out "${dir}/broken")
   expect_match("${err}" "broken.txt" "stderr")
+  # a truncated checkpoint, and one of a run with other settings, are refused with the reason
+  file(READ "${dir}/state.txt" head LIMIT 2000)
+  file(WRITE "${dir}/truncated.txt" "${head}")
+  run(2 --demo genus1 --demo-faces 300 --steps 4 --resume "${dir}/truncated.txt"
+      --out "${dir}/truncated")
+  expect_match("${err}" "truncated.txt: the checkpoint is truncated or damaged" "stderr")
+  run(2 --demo genus1 --demo-faces 300 --steps 4 --resume "${dir}/state.txt"
+      --laplacian-weight 3 --out "${dir}/other")
+  expect_match("${err}" "written for other inputs: optimization settings differ \\(initial_laplacian_weight\\)"
+               "stderr")
   # the checkpoint may not overwrite an input
   set(w "${dir}/whole")
   run(2 --mesh-a "${w}/A.off" --mesh-b "${w}/B.off" --map-ab "${w}/AtoB.txt"
