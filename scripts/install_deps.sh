@@ -12,6 +12,7 @@ packages=(
   libsuitesparse-dev libopenblas0-serial # optional: CHOLMOD factorizations with a serial BLAS
   libstb-dev # PNG output of the example renderer (stb_image_write.h, stb_image.h)
   doxygen clang-format # documentation and format check
+  clang libclang-rt-14-dev llvm-14 # fuzzing (scripts/fuzz.sh): libFuzzer, sanitizers, llvm-cov
 )
 
 run_as_root=()
