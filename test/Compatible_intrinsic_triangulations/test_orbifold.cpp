@@ -101,6 +101,8 @@ TEST_CASE("landmark files: formats and errors", "[orbifold]") {
       {"fields.txt", "1 2\n"},
       {"mixed.txt", "1\n2 0 0 0\n"},
       {"empty.txt", "\n# nothing\n"},
+      {"negative.txt", "1\n-3\n"},
+      {"huge.txt", "1\n123456789012345678901234567890\n"},
   };
   for(const auto& b : bad) {
     const auto r = CIT::IO::read_landmarks(write_temp(b.first, b.second), m);
@@ -111,6 +113,32 @@ TEST_CASE("landmark files: formats and errors", "[orbifold]") {
       CHECK(r.message.find(":2:") + r.message.find(":1:") != 2 * std::string::npos);
   }
   CHECK(!CIT::IO::read_landmarks("no_such_file.txt", m).ok);
+  {
+    // coordinates that strtod would read as vertex 3's: a hexadecimal float, and bytes after an
+    // embedded NUL; both are refused as coordinates, like a non-finite one
+    const auto p = m.point(Mesh::Vertex_index(3));
+    std::ostringstream y_z;
+    y_z.precision(17);
+    y_z << ' ' << p.y() << ' ' << p.z() << '\n';
+    std::ostringstream hex, decimal;
+    hex << std::hexfloat << p.x();
+    decimal.precision(17);
+    decimal << p.x();
+    const std::pair<std::string, std::string> bad_coordinates[] = {
+        {"hex.vts", "3 " + hex.str() + y_z.str()},
+        {"nul.vts", "3 " + decimal.str() + std::string(1, '\0') + "junk" + y_z.str()},
+        {"inf.vts", "3 inf" + y_z.str()},
+    };
+    CHECK(
+        CIT::IO::read_landmarks(write_temp("decimal.vts", "3 " + decimal.str() + y_z.str()), m).ok);
+    for(const auto& b : bad_coordinates) {
+      const auto r = CIT::IO::read_landmarks(write_temp(b.first, b.second), m);
+      INFO(b.first << ": " << r.message);
+      CHECK(!r.ok);
+      CHECK(r.message.find(b.first + ":1: ") != std::string::npos);
+      CHECK(r.message.find("is not a finite coordinate") != std::string::npos);
+    }
+  }
 }
 
 TEST_CASE("invalid inputs give errors", "[orbifold]") {

@@ -461,6 +461,20 @@ TEST_CASE("OBJ reader errors", "[texture_io][errors]") {
     expect_failure("repeat.obj", v4 + "f 1 3 2\nf 1 2 1\n", 6,
                    "vertex 1 appears more than once in the face");
     expect_failure("repeat_rel.obj", v4 + "f 4 1 -1\n", 5, "vertex 4 appears more than once");
+    // a face of 300000 corners whose last corner repeats the first: the check is not
+    // quadratic in the corner count (a quadratic check would run for minutes)
+    {
+      const int n = 300000;
+      std::string text;
+      text.reserve(std::size_t(n) * 12);
+      for(int i = 0; i < n; ++i)
+        text += "v " + std::to_string(i % 97) + " " + std::to_string(i / 97) + " 0\n";
+      text += "f";
+      for(int i = 1; i <= n; ++i)
+        text += " " + std::to_string(i);
+      text += " 1\n";
+      expect_failure("repeat_long.obj", text, n + 1, "vertex 1 appears more than once");
+    }
   }
   SECTION("texture coordinates on some corners or faces only") {
     expect_failure("mixed_corners.obj", v4 + "vt 0 0\nf 1/1 2 3/1\n", 6,

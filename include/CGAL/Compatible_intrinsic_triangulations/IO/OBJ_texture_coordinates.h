@@ -22,6 +22,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -423,6 +424,7 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
   if(faces.empty())
     return fail("the file has no face");
   const bool textured = faces.front().textured;
+  std::vector<long long> face_vertices;
   for(const I::Face_record& face : faces) {
     if(face.textured != textured) {
       const I::Face_record& with = textured ? faces.front() : face;
@@ -440,11 +442,16 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
         return fail_at(face.line, "texture coordinate index " + std::to_string(c.texture + 1) +
                                       " out of range [1, " +
                                       std::to_string(texture_coordinates.size()) + "]");
-      for(std::size_t l = 0; l < k; ++l)
-        if(face.corners[l].vertex == c.vertex)
-          return fail_at(face.line, "vertex " + std::to_string(c.vertex + 1) +
-                                        " appears more than once in the face");
     }
+    // a repeated vertex, in O(k log k) for a face of k corners
+    face_vertices.clear();
+    for(const I::Corner& c : face.corners)
+      face_vertices.push_back(c.vertex);
+    std::sort(face_vertices.begin(), face_vertices.end());
+    const auto repeated = std::adjacent_find(face_vertices.begin(), face_vertices.end());
+    if(repeated != face_vertices.end())
+      return fail_at(face.line, "vertex " + std::to_string(*repeated + 1) +
+                                    " appears more than once in the face");
   }
 
   // ---- pass 3: build a scratch copy first, so that a refused face leaves `mesh` untouched

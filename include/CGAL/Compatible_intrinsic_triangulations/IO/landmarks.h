@@ -4,6 +4,8 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_LANDMARKS_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_LANDMARKS_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
@@ -13,13 +15,10 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
 #include <fstream>
 #include <string>
-#include <system_error>
 #include <vector>
 
 namespace CGAL {
@@ -118,21 +117,7 @@ Landmark_read_result read_landmarks(const std::string& filename,
   while(std::getline(in, line)) {
     ++line_number;
     const std::string where = filename + ":" + std::to_string(line_number) + ": ";
-    std::vector<std::string> fields;
-    {
-      std::size_t i = 0;
-      auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v'; };
-      while(i < line.size()) {
-        while(i < line.size() && space(line[i]))
-          ++i;
-        std::size_t j = i;
-        while(j < line.size() && !space(line[j]))
-          ++j;
-        if(j > i)
-          fields.push_back(line.substr(i, j - i));
-        i = j;
-      }
-    }
+    const std::vector<std::string> fields = internal::split_fields(line);
     if(fields.empty() || fields[0][0] == '#')
       continue;
     Landmark_file_format f = LANDMARK_FORMAT_UNKNOWN;
@@ -152,26 +137,20 @@ Landmark_read_result read_landmarks(const std::string& filename,
     }
     r.format = f;
     std::size_t index = 0;
-    {
-      const std::string& s = fields[0];
-      const auto res = std::from_chars(s.data(), s.data() + s.size(), index);
-      if(res.ec != std::errc() || res.ptr != s.data() + s.size()) {
-        r.message = where + "'" + s + "' is not a non-negative vertex index";
-        return r;
-      }
+    const internal::Index_parse parsed = internal::parse_index(fields[0], index);
+    if(parsed != internal::Index_parse::OK && parsed != internal::Index_parse::TOO_LARGE) {
+      r.message = where + "'" + fields[0] + "' is not a non-negative vertex index";
+      return r;
     }
-    if(index >= pts.size()) {
-      r.message = where + "vertex index " + std::to_string(index) +
-                  " is out of range (the mesh has " + std::to_string(pts.size()) +
-                  " vertices, indices are 0-based)";
+    if(parsed == internal::Index_parse::TOO_LARGE || index >= pts.size()) {
+      r.message = where + "vertex index " + fields[0] + " is out of range (the mesh has " +
+                  std::to_string(pts.size()) + " vertices, indices are 0-based)";
       return r;
     }
     if(f == LANDMARK_FORMAT_SHREC_VTS) {
       double x[3];
       for(int i = 0; i < 3; ++i) {
-        char* end = nullptr;
-        x[i] = std::strtod(fields[i + 1].c_str(), &end);
-        if(end == fields[i + 1].c_str() || *end != '\0' || !std::isfinite(x[i])) {
+        if(!internal::parse_real(fields[i + 1], x[i]) || !std::isfinite(x[i])) {
           r.message = where + "'" + fields[i + 1] + "' is not a finite coordinate";
           return r;
         }

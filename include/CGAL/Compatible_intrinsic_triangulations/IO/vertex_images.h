@@ -4,6 +4,8 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_VERTEX_IMAGES_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_VERTEX_IMAGES_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
@@ -18,7 +20,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <fstream>
-#include <limits>
 #include <locale>
 #include <sstream>
 #include <string>
@@ -137,76 +138,6 @@ int corner_slot(const std::array<Vertex, 3>& c, const Vertex& v) {
     if(c[i] == v)
       return i;
   return -1;
-}
-
-inline std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t i = 0;
-  const std::size_t n = line.size();
-  auto is_space = [](char ch) {
-    return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n' || ch == '\v' || ch == '\f';
-  };
-  while(i < n) {
-    while(i < n && is_space(line[i]))
-      ++i;
-    std::size_t j = i;
-    while(j < n && !is_space(line[j]))
-      ++j;
-    if(j > i)
-      fields.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return fields;
-}
-
-enum class Index_parse { OK, NOT_INTEGER, NEGATIVE, TOO_LARGE };
-
-inline Index_parse parse_index(const std::string& s, std::size_t& value) {
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  bool negative = false;
-  if(first != last && (*first == '+' || *first == '-')) {
-    negative = (*first == '-');
-    ++first;
-  }
-  if(first == last || *first < '0' || *first > '9')
-    return Index_parse::NOT_INTEGER;
-  unsigned long long v = 0;
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if(ec == std::errc::result_out_of_range) {
-    // still make sure the token is made of digits only
-    for(const char* p = first; p != last; ++p)
-      if(*p < '0' || *p > '9')
-        return Index_parse::NOT_INTEGER;
-    return negative ? Index_parse::NEGATIVE : Index_parse::TOO_LARGE;
-  }
-  if(ec != std::errc() || ptr != last)
-    return Index_parse::NOT_INTEGER;
-  if(negative && v != 0)
-    return Index_parse::NEGATIVE;
-  if(v > static_cast<unsigned long long>(std::numeric_limits<std::size_t>::max()))
-    return Index_parse::TOO_LARGE;
-  value = static_cast<std::size_t>(v);
-  return Index_parse::OK;
-}
-
-// Parses a whole token as a double (locale independent). Accepts "nan"/"inf" so that the caller
-// can report them as non-finite; overflow gives +-inf, underflow a (sub)normal or zero.
-inline bool parse_weight(const std::string& s, double& value) {
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  if(first != last && *first == '+' && (last - first) > 1 && first[1] != '+' && first[1] != '-')
-    ++first;
-  double v = 0;
-  auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
-  if(ptr != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
-    return false;
-  if(ec == std::errc::result_out_of_range) {
-    // the token is syntactically a number: let strtod give the saturated value
-    v = std::strtod(s.c_str(), nullptr);
-  }
-  value = v;
-  return true;
 }
 
 // shortest representation that reads back to `w`
@@ -354,7 +285,7 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
       }
     }
     double w = 0;
-    if(!internal::parse_weight(fields[2], w))
+    if(!internal::parse_real(fields[2], w))
       return fail_at(line_number, "weight '" + fields[2] + "' is not a number");
     if(index[0] >= n_src)
       return fail_at(line_number, "source vertex " + std::to_string(index[0]) +
