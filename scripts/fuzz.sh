@@ -87,8 +87,12 @@ build() {
   cmake --build "$build_dir" -j "$jobs" --target "$@"
 }
 
-# ASan reports leaks at the end of each input; UBSan aborts with a stack trace.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"
+# ASan reports leaks at the end of each input; UBSan aborts with a stack trace. The quarantine
+# (freed memory kept unusable to catch a use after free) is 16 MB instead of 256: an input
+# allocates and frees at most a few MB, so that a use after free within one input is still
+# caught, while with the default the checkpoint target spent a third of its time faulting in
+# fresh pages.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0:quarantine_size_mb=16}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
 run_mode() {

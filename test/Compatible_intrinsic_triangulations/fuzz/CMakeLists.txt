@@ -45,8 +45,9 @@ if(CIT_FUZZ_COVERAGE)
   set(CIT_TOOL_INSTRUMENTATION)
 else()
   # -fno-sanitize-recover: undefined behaviour aborts, so libFuzzer saves the input
-  set(CIT_FUZZ_INSTRUMENTATION -fsanitize=fuzzer,address,undefined
-                               -fno-sanitize-recover=undefined)
+  set(CIT_FUZZ_INSTRUMENTATION
+      -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+      "-fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt")
   set(CIT_TOOL_INSTRUMENTATION -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
@@ -54,6 +55,8 @@ endif()
 # resume (Optimization_settings::resume_file), cit_map_options the command line of cit_map
 foreach(reader vertex_images landmarks obj_texture_coordinates checkpoint cit_map_options)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
+  set_source_files_properties(fuzz_${reader}.cpp PROPERTIES OBJECT_DEPENDS
+                              "${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt")
   target_link_libraries(fuzz_${reader} PRIVATE cit_fuzz_flags)
   target_compile_options(fuzz_${reader} PRIVATE ${CIT_FUZZ_INSTRUMENTATION})
   target_link_options(fuzz_${reader} PRIVATE ${CIT_FUZZ_INSTRUMENTATION})

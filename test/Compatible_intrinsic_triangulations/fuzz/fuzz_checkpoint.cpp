@@ -28,9 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     bytes += tag + CIT::internal::Checksum::to_hex(CIT::internal::Checksum::of(bytes)) + "\n";
   Input_file& file = Input_file::instance("checkpoint");
   file.write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-  // a CIT only constructed on the meshes: the checkpoint restores it from the file alone
-  Cit cit(f.a, f.b);
-  CIT_FUZZ_CHECK(cit.error_code() == CIT::OK);
+  // a CIT only constructed on the meshes (a copy of the fixture's, which saves reading and
+  // validating the meshes for every input): the checkpoint restores it from the file alone
+  Cit cit(f.constructed);
   CIT::Optimization_settings s = Checkpoint_fixture::settings();
   s.resume_file = file.path();
   s.max_steps = 0; // only the loading: no step after it
