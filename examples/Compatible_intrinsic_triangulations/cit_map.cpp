@@ -469,6 +469,27 @@ struct Run_result
   Json report;
 };
 
+// Disjoint sets of 0..n-1 (union-find with path halving): how many sets the joins leave
+class Disjoint_sets
+{
+public:
+  explicit Disjoint_sets(std::size_t n)
+    : m_parent(n) {
+    for(std::size_t i = 0; i < n; ++i)
+      m_parent[i] = i;
+  }
+  std::size_t root(std::size_t x) {
+    while(m_parent[x] != x)
+      x = m_parent[x] = m_parent[m_parent[x]];
+    return x;
+  }
+  void join(std::size_t x, std::size_t y) { m_parent[root(x)] = root(y); }
+  bool is_root(std::size_t x) { return root(x) == x; }
+
+private:
+  std::vector<std::size_t> m_parent;
+};
+
 // Why a file that CGAL::IO::read_polygon_mesh() refuses is not a surface: read as a polygon
 // soup, the first non-manifold edge (more than two faces), non-manifold vertex (faces in several
 // fans) or edge traversed twice in one direction (inconsistent orientation), by vertex indices
@@ -505,14 +526,7 @@ std::string soup_problem(const std::string& file) {
     const auto& corners = link[v];
     if(corners.size() < 2)
       continue;
-    std::vector<std::size_t> parent(corners.size());
-    for(std::size_t i = 0; i < parent.size(); ++i)
-      parent[i] = i;
-    auto root = [&](std::size_t x) {
-      while(parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    Disjoint_sets fans_of(corners.size());
     std::map<std::size_t, std::size_t> corner_of_neighbour;
     for(std::size_t i = 0; i < corners.size(); ++i)
       for(std::size_t u : {corners[i].first, corners[i].second}) {
@@ -520,11 +534,11 @@ std::string soup_problem(const std::string& file) {
         if(it == corner_of_neighbour.end())
           corner_of_neighbour[u] = i;
         else
-          parent[root(i)] = root(it->second);
+          fans_of.join(i, it->second);
       }
     std::size_t fans = 0;
     for(std::size_t i = 0; i < corners.size(); ++i)
-      fans += root(i) == i ? 1 : 0;
+      fans += fans_of.is_root(i) ? 1 : 0;
     if(fans > 1)
       return "non-manifold vertex " + std::to_string(v) + ": " + std::to_string(fans) +
              " fans of faces meet there";
@@ -602,19 +616,12 @@ std::map<std::array<double, 3>, int> vertices_per_position(const Mesh& m) {
 // how many of their vertices share their position with another vertex (an unwelded seam).
 std::string mesh_problem_details(const Mesh& m, CIT::Error_code ec) {
   if(ec == CIT::ERROR_DISCONNECTED_MESH) {
-    std::vector<std::size_t> parent(m.number_of_vertices() + m.number_of_removed_vertices());
-    for(std::size_t i = 0; i < parent.size(); ++i)
-      parent[i] = i;
-    auto root = [&](std::size_t x) {
-      while(parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    Disjoint_sets component_of(m.number_of_vertices() + m.number_of_removed_vertices());
     for(Mesh::Edge_index e : m.edges())
-      parent[root(std::size_t(m.vertex(e, 0)))] = root(std::size_t(m.vertex(e, 1)));
+      component_of.join(std::size_t(m.vertex(e, 0)), std::size_t(m.vertex(e, 1)));
     std::size_t components = 0;
     for(Mesh::Vertex_index v : m.vertices())
-      components += root(std::size_t(v)) == std::size_t(v) ? 1 : 0;
+      components += component_of.is_root(std::size_t(v)) ? 1 : 0;
     // a non-manifold vertex in the file is split by the reader into duplicates, one per
     // component that meets there
     const std::map<std::array<double, 3>, int> count = vertices_per_position(m);
