@@ -76,6 +76,7 @@ if(CIT_BUILD_TESTS)
 endif()
 if(CIT_BUILD_EXAMPLES)
   add_subdirectory(examples/Compatible_intrinsic_triangulations)
+  add_subdirectory(tools) # cit_batch runs cit_map
 endif()
 if(CIT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Compatible_intrinsic_triangulations)

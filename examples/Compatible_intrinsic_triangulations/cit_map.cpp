@@ -6,12 +6,16 @@
 // `cit_map --help` for the options, the output files and the exit codes.
 //
 // Built with CIT_HAVE_STB (stb found by CMake), it can also write checkerboard textures and PNG
-// previews (render_png.h, which must be the first inclusion of the stb headers).
+// pictures of the map (render_png.h, which must be the first inclusion of the stb headers;
+// map_pictures.h) and of the optimization (energy_plot.h).
 
 #ifdef CIT_HAVE_STB
-#include "cit_map_options.h"
+#include "energy_plot.h"
+#include "map_pictures.h"
 #include "render_png.h"
 #endif
+#include "cit_map_options.h"
+#include "map_distortion.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
@@ -779,7 +783,7 @@ bool write_edge_images(
 }
 
 #ifdef CIT_HAVE_STB
-// the checkerboard of DIR/checker.png and of the previews
+// the checkerboard of DIR/checker.png and of the pictures
 cit_render::Texture checker_texture() {
   cit_render::Texture t;
   t.kind = cit_render::Texture::CHECKERBOARD;
@@ -787,54 +791,57 @@ cit_render::Texture checker_texture() {
   return t;
 }
 
-// Renders the polygons of `overlay` at `points`, textured with `uv` (if not null) and `image`
-// ("" or "checker": the checkerboard), seen from two opposite sides: along the axis of
-// smallest extent of the bounding box, with the axis of largest extent up.
-bool render_preview(const std::string& file,
-                    const Mesh& overlay,
-                    Point_map points,
-                    const UV_map* uv,
-                    const std::string& image,
-                    std::string& error) {
-  cit_render::Render_mesh rm;
-  std::array<double, 3> lo{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}, hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
-  for(Mesh::Vertex_index v : vertices(overlay)) {
-    const K::Point_3& p = get(points, v);
-    rm.positions.push_back({{p.x(), p.y(), p.z()}});
-    for(int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
+// The map pictures of --render (map_pictures.h) from the overlay at its positions on A and B:
+// the texture of a side where it has texture coordinates (the image of --texture-a/-b, else a
+// checkerboard), a solid checkerboard otherwise; `marks` pairs of input vertices of A and B
+// (landmarks or anchors) drawn on both.
+bool render_map_pictures(const fs::path& dir,
+                         const Mesh& overlay,
+                         const std::array<std::vector<cit_render::Vec3>, 2>& positions,
+                         const std::array<UV_map, 2>& uv,
+                         const std::array<Side_texture, 2>& tex,
+                         const Mesh& a,
+                         const Mesh& b,
+                         const std::vector<std::pair<int, int>>& marks,
+                         double energy,
+                         std::vector<std::pair<std::string, double>>& times,
+                         std::string& error) {
+  cit_render::Map_picture_input in;
+  in.positions = positions;
+  for(int s = 0; s < 2; ++s)
+    if(tex[s].has_uv) {
+      if(tex[s].image.empty() || tex[s].image == "checker") {
+        in.textures[s] = checker_texture();
+      } else {
+        in.textures[s].kind = cit_render::Texture::IMAGE;
+        in.textures[s].image_file = tex[s].image;
+      }
     }
-  }
   for(Mesh::Face_index f : faces(overlay)) {
     std::vector<int> polygon;
-    std::vector<std::array<double, 2>> corners;
+    std::array<std::vector<std::array<double, 2>>, 2> corners;
     for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, overlay), overlay)) {
       polygon.push_back(int(target(h, overlay)));
-      if(uv)
-        corners.push_back({{get(*uv, h).x(), get(*uv, h).y()}});
+      for(int s = 0; s < 2; ++s)
+        if(tex[s].has_uv) // uv[1 - s]: the texture coordinates of s carried to the other side
+          corners[s].push_back({{get(uv[1 - s], h).x(), get(uv[1 - s], h).y()}});
     }
-    rm.polygons.push_back(std::move(polygon));
-    if(uv)
-      rm.uvs.push_back(std::move(corners));
+    in.polygons.push_back(std::move(polygon));
+    for(int s = 0; s < 2; ++s)
+      if(tex[s].has_uv)
+        in.uvs[s].push_back(std::move(corners[s]));
   }
-  std::array<int, 3> axes{{0, 1, 2}};
-  std::sort(axes.begin(), axes.end(), [&](int i, int j) { return hi[i] - lo[i] < hi[j] - lo[j]; });
-  cit_render::View front, back;
-  front.up = back.up = {{0., 0., 0.}};
-  front.up[axes[2]] = back.up[axes[2]] = 1.;
-  front.direction = back.direction = {{0., 0., 0.}};
-  front.direction[axes[0]] = -1.;
-  back.direction[axes[0]] = 1.;
-  cit_render::Render_options options;
-  options.width = options.height = 600;
-  if(image.empty() || image == "checker") {
-    options.texture = checker_texture();
-  } else {
-    options.texture.kind = cit_render::Texture::IMAGE;
-    options.texture.image_file = image;
+  for(const std::pair<int, int>& m : marks) {
+    const K::Point_3 p = a.point(Mesh::Vertex_index(m.first)),
+                     q = b.point(Mesh::Vertex_index(m.second));
+    in.marks.emplace_back(cit_render::Vec3{{p.x(), p.y(), p.z()}},
+                          cit_render::Vec3{{q.x(), q.y(), q.z()}});
   }
-  return cit_render::render_png_views(file, rm, options, {front, back}, error);
+  in.energy = energy;
+  cit_render::Map_picture_times t;
+  const bool ok = cit_render::write_map_pictures(dir.string(), in, 600, error, &t);
+  times = t.seconds;
+  return ok;
 }
 #endif
 
@@ -845,18 +852,21 @@ struct Overlay_summary
   std::string error;           // empty on success
   std::size_t polygons = 0, vertices = 0;
   std::array<double, 2> area{{0., 0.}};
-  double seconds_render = -1; // --render only
+  double seconds_render = -1;                               // --render only
+  std::vector<std::pair<std::string, double>> render_times; // --render: seconds per picture
 };
 
 // Extracts the overlay of a valid CIT and writes its files into `dir` (see --help): the OBJ pair
 // (same vertices and polygons, positions on A and on B, texture coordinates of the other side),
-// their materials, the edge images and, with `render`, the previews.
+// their materials, the edge images, the overlay coloured by the distortion and, with `render`,
+// the pictures of the map.
 Overlay_summary write_overlay(const Cit& cit,
                               const Mesh& a,
                               const Mesh& b,
                               const std::array<Side_texture, 2>& tex,
                               const fs::path& dir,
-                              bool render) {
+                              bool render,
+                              const std::vector<std::pair<int, int>>& marks) {
   Overlay_summary r;
   Mesh overlay;
   auto on_a = overlay.add_property_map<Mesh::Vertex_index, Face_location>("v:on_a").first;
@@ -932,6 +942,30 @@ Overlay_summary write_overlay(const Cit& cit,
                                                     error))
       return fail(error);
   }
+  // the overlay coloured by the distortion (map_distortion.h)
+  std::array<std::vector<cit_render::Vec3>, 2> positions;
+  std::vector<std::vector<int>> polygons;
+  for(int s = 0; s < 2; ++s)
+    for(Mesh::Vertex_index v : vertices(overlay)) {
+      const K::Point_3& p = get(points[s], v);
+      positions[s].push_back({{p.x(), p.y(), p.z()}});
+    }
+  for(Mesh::Face_index f : faces(overlay)) {
+    polygons.emplace_back();
+    for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, overlay), overlay))
+      polygons.back().push_back(int(v));
+  }
+  {
+    std::vector<double> density, share;
+    cit_render::map_densities(positions, polygons, density, share);
+    const cit_render::Log_scale scale = cit_render::distortion_scale(density, share);
+    for(int s = 0; s < 2; ++s) {
+      const std::string ply =
+          (dir / (std::string("distortion_on_") + (s == 0 ? "A" : "B") + ".ply")).string();
+      if(!cit_render::write_distortion_ply(ply, positions[s], polygons, density, scale, error))
+        return fail(error);
+    }
+  }
   for(int s = 0; s < 2; ++s) {
     const std::string ply =
         (dir / (std::string("edges_") + (s == 0 ? "AonB" : "BonA") + ".ply")).string();
@@ -941,16 +975,14 @@ Overlay_summary write_overlay(const Cit& cit,
 #ifdef CIT_HAVE_STB
   if(render) {
     const auto t = Clock::now();
-    for(int s = 0; s < 2; ++s) {
-      const std::string png = (dir / ("preview_" + other_on(s) + ".png")).string();
-      if(!render_preview(png, overlay, points[s], tex[1 - s].has_uv ? &uv[s] : nullptr,
-                         tex[1 - s].image, error))
-        return fail(png + ": " + error);
-    }
+    if(!render_map_pictures(dir, overlay, positions, uv, tex, a, b, marks, cit.energy(),
+                            r.render_times, error))
+      return fail(error);
     r.seconds_render = seconds_since(t);
   }
 #else
   CGAL_USE(render);
+  CGAL_USE(marks);
 #endif
   return r;
 }
@@ -1030,7 +1062,8 @@ Run_result run_pair(const Pair_inputs& in,
     std::vector<std::string> outputs = in.extra_outputs;
     outputs.push_back("report.json");
     if(opt.steps != 0)
-      for(const char* name : {"energy.csv", "AtoB_optimized.txt", "BtoA_optimized.txt"})
+      for(const char* name :
+          {"energy.csv", "energy.png", "AtoB_optimized.txt", "BtoA_optimized.txt"})
         outputs.push_back(name);
     std::vector<std::string> inputs = {in.mesh_a, in.mesh_b};
     for(int s = 0; s < 2; ++s) {
@@ -1038,8 +1071,12 @@ Run_result run_pair(const Pair_inputs& in,
       outputs.push_back(std::string("edges_") + (s == 0 ? "AonB" : "BonA") + ".ply");
       if(!opt.texture[1 - s].empty())
         outputs.push_back("overlay_" + other_on(s) + ".mtl");
+      const std::string side = s == 0 ? "A" : "B";
+      outputs.push_back("distortion_on_" + side + ".ply");
       if(opt.render)
-        outputs.push_back("preview_" + other_on(s) + ".png");
+        for(const std::string& name :
+            {"map_" + side, "map_" + other_on(1 - s), "distortion_" + side})
+          outputs.push_back(name + ".png");
       if(opt.texture[s] == "checker")
         outputs.push_back("checker.png");
       else if(!opt.texture[s].empty())
@@ -1137,6 +1174,7 @@ Run_result run_pair(const Pair_inputs& in,
 
   // ---- landmark input: orbifold Tutte initial images, written to OUT/*_initial.txt
   std::string map_ab = in.map_ab, map_ba = in.map_ba;
+  std::vector<std::pair<int, int>> landmark_pairs; // drawn by --render
   if(!in.landmarks_a.empty()) {
     const CIT::IO::Landmark_read_result la = CIT::IO::read_landmarks(in.landmarks_a, a);
     if(!la.ok) {
@@ -1148,6 +1186,8 @@ Run_result run_pair(const Pair_inputs& in,
       timing["read"] = seconds_since(t);
       return finish(EXIT_BAD_INPUT, "input_error", lb.message);
     }
+    for(std::size_t i = 0; i < la.indices.size() && i < lb.indices.size(); ++i)
+      landmark_pairs.emplace_back(int(la.indices[i]), int(lb.indices[i]));
     if(!opt.quiet)
       std::cout << prefix << "landmarks: " << in.landmarks_a << " (" << la.indices.size() << ", "
                 << CIT::IO::landmark_format_name(la.format) << "), " << in.landmarks_b << " ("
@@ -1465,6 +1505,7 @@ Run_result run_pair(const Pair_inputs& in,
     double previous_seconds = 0;
     std::size_t line_length = 0; // of the last progress line, on a terminal
     bool csv_ok = true;
+    std::vector<std::array<double, 4>> plot_rows; // step, energy, step size, first order
     CIT::Optimization_settings settings;
     settings.max_steps = opt.steps < 0 ? -1 : int(std::min<long>(opt.steps, INT_MAX));
     settings.checkpoint_file = opt.checkpoint;
@@ -1483,6 +1524,8 @@ Run_result run_pair(const Pair_inputs& in,
           << mode << ',' << shortest(row.seconds) << '\n'
           << std::flush;
       csv_ok = csv_ok && bool(csv);
+      plot_rows.push_back(
+          {{double(row.step), row.energy, row.step_size, row.first_order ? 1. : 0.}});
       if(row.step > 0) {
         step_seconds.push_back(row.seconds - previous_seconds);
         if(!opt.quiet) {
@@ -1548,6 +1591,19 @@ Run_result run_pair(const Pair_inputs& in,
     o["message"] = r.message;
     if(!csv_ok)
       return finish(EXIT_BAD_INPUT, "input_error", "cannot write " + csv_path.string());
+#ifdef CIT_HAVE_STB
+    {
+      std::vector<cit_render::Energy_row> rows;
+      for(const auto& x : plot_rows)
+        rows.push_back(cit_render::Energy_row{int(x[0]), x[1], x[2], x[3] != 0.});
+      cit_render::Picture plot;
+      std::string plot_error;
+      const fs::path png = out_dir / "energy.png";
+      if(cit_render::plot_energy(rows, 1200, 600, plot) &&
+         !cit_render::write_png(png.string(), plot, plot_error))
+        return finish(EXIT_BAD_INPUT, "input_error", plot_error);
+    }
+#endif
     if(r.status == CIT::Optimization_report::RESUME_FAILED ||
        r.status == CIT::Optimization_report::CHECKPOINT_FAILED)
     {
@@ -1598,15 +1654,32 @@ Run_result run_pair(const Pair_inputs& in,
   ov["build_s"] = cit.overlay_seconds();
   Overlay_summary summary;
   if(overlay_ec == CIT::OK) {
-    summary = write_overlay(cit, a, b, tex, out_dir, opt.render);
+    // the dots of --render: the landmarks, else the anchors (vertex-to-vertex pairs kept merged)
+    std::vector<std::pair<int, int>> marks = landmark_pairs;
+    if(marks.empty())
+      for(std::size_t i = 0; i < num_vertices(a); ++i)
+        if(cit.vertex_kind(0, Cit::Index(i)) == Cit::ANCHOR) {
+          const Face_location l = cit.current_image(0, Cit::Index(i));
+          const Mesh::Halfedge_index h = halfedge(l.first, b);
+          const Mesh::Vertex_index corner[3] = {source(h, b), target(h, b), target(next(h, b), b)};
+          for(int k = 0; k < 3; ++k)
+            if(l.second[k] == 1.)
+              marks.emplace_back(int(i), int(corner[k]));
+        }
+    summary = write_overlay(cit, a, b, tex, out_dir, opt.render, marks);
   } else {
     summary.overlay_failed = true;
     summary.error = std::string(CIT::get_error_message(overlay_ec)) + ": " + cit.overlay_message();
   }
   ov["status"] = summary.overlay_failed ? "failed" : "ok";
   ov["message"] = summary.overlay_failed ? summary.error : std::string();
-  if(summary.seconds_render >= 0)
+  if(summary.seconds_render >= 0) {
     timing["render"] = summary.seconds_render;
+    Json& pictures = timing["render_pictures"];
+    pictures = Json::object();
+    for(const auto& p : summary.render_times)
+      pictures[p.first] = p.second;
+  }
   const double seconds_overlay = seconds_since(t) - std::max(0., summary.seconds_render);
   timing["overlay"] = seconds_overlay;
   if(summary.overlay_failed) {

@@ -152,7 +152,8 @@ options:
                       IMG = checker: DIR/checker.png, a 16 x 16 checkerboard (needs stb). A must
                       have texture coordinates
   --texture-b IMG     the same for B's texture on A (DIR/overlay_BonA.mtl)
-  --render            write DIR/preview_BonA.png and DIR/preview_AonB.png (needs stb)
+  --render            write pictures of the map (DIR/map_*.png, DIR/distortion_*.png; needs
+                      stb; see the output files below)
   --quiet             print nothing on stdout (errors still go to stderr)
   --verbose           also print the inputs, the vertex-image statistics and the per-stage
                       counters and times of the CIT construction
@@ -205,7 +206,8 @@ output files (in DIR):
                                            CIT was built
                         timing_s           generate (--demo), read, build, validate, optimize
                                            (null with --steps 0), overlay (building it and
-                                           writing its files), render (--render), total
+                                           writing its files), render (--render), total,
+                                           render_pictures (seconds per picture)
                         stages             every counter and time of Initialization_statistics
   energy.csv          unless --steps 0: 'step,energy,step_size,mode,seconds', row 0 the initial
                       state, then one row per accepted step (mode second or first, seconds since
@@ -225,11 +227,32 @@ output files (in DIR):
                       z; polylines share the vertices of equal positions), element edge (int vertex1,
                       vertex2), each edge image a polyline of consecutive edges
   edges_BonA.ply      the images of B's input edges on A
-  preview_BonA.png, preview_AonB.png
-                      with --render: the overlay on A with B's texture (the image of
-                      --texture-b, else a checkerboard; plain grey if B has no texture
-                      coordinates), and on B with A's; two opposite views side by side, looking
-                      along the shortest side of the bounding box, the longest side up
+  distortion_on_A.ply, distortion_on_B.ply
+                      the overlay polygons on A and on B coloured by the map's distortion (the
+                      symmetric Dirichlet density per polygon, 4 for an isometry, on the
+                      logarithmic colour scale of distortion_*.png): ASCII PLY, every polygon
+                      with its own vertices; vertex and face colours (red, green, blue) and the
+                      face scalar 'distortion' (and 'quality', the same). MeshLab shows the
+                      colours and reads 'quality' as the face quality; Blender (File > Import
+                      > PLY) imports the vertex colours as a colour attribute (viewport
+                      shading: Attribute); ParaView shows the 'RGB' array (Map Scalars off)
+  energy.png          unless --steps 0 (needs stb): the energy per step on a logarithmic scale
+                      above 4, the step size below it, second- and first-order steps in two
+                      colours and the mode switches as dashed lines
+  map_A.png, map_AonB.png, map_B.png, map_BonA.png
+                      with --render: A with its pattern and B with A's pattern carried by the
+                      map (map_AonB), and the same from B. The pattern is the side's texture
+                      when it has texture coordinates (--uv-atlas, the OBJ's own, with
+                      --texture-a/-b as the image, else a checkerboard), otherwise a solid
+                      checkerboard in its own 3D coordinates (no atlas, so no seam), coloured
+                      by a rainbow along its longest principal axis. The landmarks (or the
+                      anchors) are dots of the same colour on both surfaces
+  distortion_A.png, distortion_B.png
+                      with --render: the distortion of the map per overlay polygon on A and
+                      on B, with its colour bar (from 4 to the density exceeded on 2 % of
+                      the area) and the energy
+                      Every picture is 1200 x 600: two opposite views along the surface's
+                      principal axis of least variance, the middle axis up
   A.off, B.off, AtoB.txt, BtoA.txt
                       --demo only: the generated meshes and vertex images, so that
                         cit_map --mesh-a DIR/A.off --mesh-b DIR/B.off \

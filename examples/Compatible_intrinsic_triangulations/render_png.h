@@ -60,12 +60,24 @@ using Colour = std::array<unsigned char, 3>;
 
 /// A polygon mesh to draw: vertex positions, polygons as lists of vertex indices (at least 3,
 /// any orientation) and optionally one texture coordinate per polygon corner (`uvs` is either
-/// empty or has exactly the shape of `polygons`).
+/// empty or has exactly the shape of `polygons`), one solid-texture point per polygon corner
+/// (`solid`, the same shape; used by `Texture::SOLID_CHECKERBOARD`) and one colour per polygon
+/// (`polygon_colours`, empty or one per polygon; used when there is no texture).
 struct Render_mesh
 {
   std::vector<Vec3> positions;
   std::vector<std::vector<int>> polygons;
   std::vector<std::vector<std::array<double, 2>>> uvs;
+  std::vector<std::vector<Vec3>> solid;
+  std::vector<Colour> polygon_colours;
+};
+
+/// A dot drawn on top of the surface where `position` is visible (not hidden by the surface),
+/// filled with `colour` and outlined in black.
+struct Mark
+{
+  Vec3 position{{0., 0., 0.}};
+  Colour colour{{0, 0, 0}};
 };
 
 /// The texture drawn with the texture coordinates. Texture coordinates are wrapped (only their
@@ -75,7 +87,12 @@ struct Texture
   enum Kind {
     NONE,         ///< no texture: the surface colour
     CHECKERBOARD, ///< `squares_per_unit` squares per unit of u and of v, two colours
-    IMAGE         ///< the RGB(A) image `image_file` (PNG, JPEG, BMP or TGA; alpha is ignored)
+    IMAGE,        ///< the RGB(A) image `image_file` (PNG, JPEG, BMP or TGA; alpha is ignored)
+    /// a checkerboard of cubes of side `solid_cell` in the space of the mesh's `solid` points
+    /// (no atlas, hence no seam and no distortion of its own), its light squares coloured by
+    /// a rainbow along `solid_axis` (from `solid_origin`, over `solid_extent`) and its dark
+    /// squares a darker shade of the same colour
+    SOLID_CHECKERBOARD
   };
   Kind kind = CHECKERBOARD;
   double squares_per_unit = 8.;
@@ -83,6 +100,10 @@ struct Texture
   Colour second_colour{{200, 70, 50}};
   std::string image_file;
   bool bilinear = true; ///< bilinear image lookup, nearest texel otherwise
+  double solid_cell = 0.1;
+  Vec3 solid_origin{{0., 0., 0.}};
+  Vec3 solid_axis{{1., 0., 0.}};
+  double solid_extent = 1.;
 };
 
 /// An orthographic view: the camera looks along `direction`; `up` (projected on the image
@@ -107,6 +128,8 @@ struct Render_options
   bool supersample = true;   ///< 2x2 samples per pixel
   double ambient = 0.25;     ///< shade = ambient + (1 - ambient) |cos(normal, view)|
   double margin = 0.04;      ///< empty border around the fitted bounding box, fraction of size
+  std::vector<Mark> marks;   ///< dots drawn where visible
+  double mark_radius = 6.;   ///< in output pixels
 };
 
 namespace detail {
@@ -148,6 +171,19 @@ public:
       error = "invalid number of checkerboard squares per unit";
       return false;
     }
+    if(t.kind == Texture::SOLID_CHECKERBOARD) {
+      Vec3 axis = t.solid_axis;
+      if(!(t.solid_cell > 0. && std::isfinite(t.solid_cell)) || !(t.solid_extent > 0.) ||
+         !std::isfinite(t.solid_extent) || !finite(t.solid_origin) || !finite(axis) ||
+         !normalize(axis))
+      {
+        error = "invalid solid checkerboard (cell, extent and axis must be positive and finite)";
+        return false;
+      }
+      m_texture = t;
+      m_texture.solid_axis = axis;
+      return true;
+    }
     if(t.kind != Texture::IMAGE)
       return true;
     int w = 0, h = 0, channels = 0;
@@ -170,6 +206,54 @@ public:
   }
 
   bool has_texture() const { return m_texture.kind != Texture::NONE; }
+  bool is_solid() const { return m_texture.kind == Texture::SOLID_CHECKERBOARD; }
+
+  // colour of the solid checkerboard at p, components in [0, 255]
+  std::array<double, 3> sample_solid(const Vec3& p) const {
+    const double cell = m_texture.solid_cell;
+    const long long parity = static_cast<long long>(std::floor(p[0] / cell)) +
+                             static_cast<long long>(std::floor(p[1] / cell)) +
+                             static_cast<long long>(std::floor(p[2] / cell));
+    Vec3 d{{p[0] - m_texture.solid_origin[0], p[1] - m_texture.solid_origin[1],
+            p[2] - m_texture.solid_origin[2]}};
+    const double t = dot(d, m_texture.solid_axis) / m_texture.solid_extent;
+    std::array<double, 3> c = rainbow(t);
+    if(parity % 2 != 0)
+      for(double& x : c)
+        x *= 0.45;
+    return c;
+  }
+
+  // a light hue ramp over t in [0, 1] (clamped): red, yellow, green, cyan, blue, magenta
+  static std::array<double, 3> rainbow(double t) {
+    t = (std::min)(1., (std::max)(0., t));
+    const double h = 5. * t; // hue sector, 0 (red) to 5 (magenta)
+    const int i = (std::min)(4, static_cast<int>(std::floor(h)));
+    const double f = h - i;
+    const double hi = 1., lo = 0.35;
+    const double up = lo + (hi - lo) * f, down = hi - (hi - lo) * f;
+    std::array<double, 3> c;
+    switch(i) {
+    case 0:
+      c = {hi, up, lo};
+      break;
+    case 1:
+      c = {down, hi, lo};
+      break;
+    case 2:
+      c = {lo, hi, up};
+      break;
+    case 3:
+      c = {lo, down, hi};
+      break;
+    default:
+      c = {up, lo, hi};
+      break;
+    }
+    for(double& x : c)
+      x *= 250.;
+    return c;
+  }
 
   // colour at (u, v), components in [0, 255]
   std::array<double, 3> sample(double u, double v) const {
@@ -232,8 +316,27 @@ inline bool check_mesh(const Render_mesh& mesh, std::string& error) {
     error = "the texture coordinates do not have the shape of the polygons";
     return false;
   }
+  if(!mesh.solid.empty() && mesh.solid.size() != mesh.polygons.size()) {
+    error = "the solid texture points do not have the shape of the polygons";
+    return false;
+  }
+  if(!mesh.polygon_colours.empty() && mesh.polygon_colours.size() != mesh.polygons.size()) {
+    error = "there is not one colour per polygon";
+    return false;
+  }
   for(std::size_t i = 0; i < mesh.polygons.size(); ++i) {
     const std::vector<int>& p = mesh.polygons[i];
+    if(!mesh.solid.empty()) {
+      if(mesh.solid[i].size() != p.size()) {
+        error = "the solid texture points do not have the shape of the polygons";
+        return false;
+      }
+      for(const Vec3& q : mesh.solid[i])
+        if(!finite(q)) {
+          error = "polygon " + std::to_string(i) + " has a non-finite solid texture point";
+          return false;
+        }
+    }
     if(p.size() < 3) {
       error = "polygon " + std::to_string(i) + " has fewer than 3 corners";
       return false;
@@ -276,6 +379,15 @@ inline bool check_options(const Render_options& opt, std::string& error) {
     error = "invalid outline width";
     return false;
   }
+  if(!(opt.mark_radius >= 0. && opt.mark_radius <= 1000.)) {
+    error = "invalid mark radius (range [0, 1000] pixels)";
+    return false;
+  }
+  for(const Mark& m : opt.marks)
+    if(!finite(m.position)) {
+      error = "a mark has a non-finite position";
+      return false;
+    }
   return true;
 }
 
@@ -346,7 +458,9 @@ inline bool render_view(const Render_mesh& mesh,
       colour[3 * i + static_cast<std::size_t>(k)] =
           float(opt.background[static_cast<std::size_t>(k)]);
 
-  const bool textured = sampler.has_texture() && !mesh.uvs.empty();
+  const bool solid = sampler.is_solid() && !mesh.solid.empty();
+  const bool textured = !solid && sampler.has_texture() && !sampler.is_solid() && !mesh.uvs.empty();
+  const bool coloured = !mesh.polygon_colours.empty();
   const double half_outline = 0.5 * opt.outline_width * ss;
 
   for(std::size_t pi = 0; pi < mesh.polygons.size(); ++pi) {
@@ -410,7 +524,13 @@ inline bool render_view(const Render_mesh& mesh,
             for(int j = 0; j < 3; ++j)
               rgb[j] = opt.outline_colour[static_cast<std::size_t>(j)];
           } else {
-            if(textured) {
+            if(solid) {
+              const auto& t = mesh.solid[pi];
+              Vec3 q;
+              for(int j = 0; j < 3; ++j)
+                q[j] = w[0] * t[corner[0]][j] + w[1] * t[corner[1]][j] + w[2] * t[corner[2]][j];
+              rgb = sampler.sample_solid(q);
+            } else if(textured) {
               const auto& t = mesh.uvs[pi];
               const double u =
                   w[0] * t[corner[0]][0] + w[1] * t[corner[1]][0] + w[2] * t[corner[2]][0];
@@ -418,14 +538,59 @@ inline bool render_view(const Render_mesh& mesh,
                   w[0] * t[corner[0]][1] + w[1] * t[corner[1]][1] + w[2] * t[corner[2]][1];
               rgb = sampler.sample(u, v);
             } else {
+              const Colour& base = coloured ? mesh.polygon_colours[pi] : opt.surface_colour;
               for(int j = 0; j < 3; ++j)
-                rgb[j] = opt.surface_colour[static_cast<std::size_t>(j)];
+                rgb[j] = base[static_cast<std::size_t>(j)];
             }
             for(double& ch : rgb)
               ch *= shade;
           }
           for(int j = 0; j < 3; ++j)
             colour[3 * index + static_cast<std::size_t>(j)] = float(rgb[j]);
+        }
+    }
+  }
+
+  // marks: discs where the surface does not hide them (depth within a small fraction of the
+  // scene's depth range of the surface in front)
+  if(!opt.marks.empty()) {
+    double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+    for(const Vec3& s : screen) {
+      zmin = (std::min)(zmin, s[2]);
+      zmax = (std::max)(zmax, s[2]);
+    }
+    const double tolerance = 0.02 * (zmax - zmin) + 1e-12;
+    const double r = opt.mark_radius * ss, ring = (std::max)(1., 0.3 * opt.mark_radius) * ss;
+    for(const Mark& mark : opt.marks) {
+      const Vec3& p = mark.position;
+      const double mx = 0.5 * W + (dot(p, right) - cx) * scale;
+      const double my = 0.5 * H - (dot(p, up) - cy) * scale;
+      const double mz = dot(p, forward);
+      const int ix = static_cast<int>(std::floor(mx)), iy = static_cast<int>(std::floor(my));
+      if(ix < 0 || iy < 0 || ix >= W || iy >= H)
+        continue;
+      double front = std::numeric_limits<double>::infinity();
+      for(int dy = -ss; dy <= ss; ++dy) // the nearest surface around the mark
+        for(int dx = -ss; dx <= ss; ++dx) {
+          const int x = ix + dx, y = iy + dy;
+          if(x >= 0 && y >= 0 && x < W && y < H)
+            front =
+                (std::min)(front, depth[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) +
+                                        static_cast<std::size_t>(x)]);
+        }
+      if(mz > front + tolerance)
+        continue; // hidden
+      const int reach = static_cast<int>(std::ceil(r));
+      for(int y = (std::max)(0, iy - reach); y <= (std::min)(H - 1, iy + reach); ++y)
+        for(int x = (std::max)(0, ix - reach); x <= (std::min)(W - 1, ix + reach); ++x) {
+          const double d = std::hypot(x + 0.5 - mx, y + 0.5 - my);
+          if(d > r)
+            continue;
+          const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(W) +
+                                    static_cast<std::size_t>(x);
+          for(int j = 0; j < 3; ++j)
+            colour[3 * index + static_cast<std::size_t>(j)] =
+                d > r - ring ? 20.f : float(mark.colour[static_cast<std::size_t>(j)]);
         }
     }
   }
@@ -452,7 +617,7 @@ inline bool render_view(const Render_mesh& mesh,
   return true;
 }
 
-inline bool write_png(const std::string& file, const Image& image, std::string& error) {
+inline bool write_png_file(const std::string& file, const Image& image, std::string& error) {
   if(stbi_write_png(file.c_str(), image.width, image.height, 3, image.rgb.data(),
                     image.width * 3) == 0)
   {
@@ -464,15 +629,24 @@ inline bool write_png(const std::string& file, const Image& image, std::string& 
 
 } // namespace detail
 
-/// Renders several views of `mesh` side by side, from left to right, each `opt.width` x
-/// `opt.height` pixels with its own camera fit (`opt.view` is not used), and writes them to the
-/// PNG file `file`. Returns false with a message in `error` if the mesh or the options are
-/// invalid, the texture image cannot be read or the file cannot be written.
-inline bool render_png_views(const std::string& file,
-                             const Render_mesh& mesh,
-                             const Render_options& opt,
-                             const std::vector<View>& views,
-                             std::string& error) {
+/// An RGB image, rows from the top, 3 bytes per pixel.
+using Picture = detail::Image;
+
+/// Writes `picture` to the PNG file `file`; returns false with a message in `error` if the file
+/// cannot be written.
+inline bool write_png(const std::string& file, const Picture& picture, std::string& error) {
+  return detail::write_png_file(file, picture, error);
+}
+
+/// Renders several views of `mesh` side by side into `combined`, from left to right, each
+/// `opt.width` x `opt.height` pixels with its own camera fit (`opt.view` is not used). Returns
+/// false with a message in `error` if the mesh or the options are invalid or the texture image
+/// cannot be read.
+inline bool render_views(const Render_mesh& mesh,
+                         const Render_options& opt,
+                         const std::vector<View>& views,
+                         Picture& combined,
+                         std::string& error) {
   error.clear();
   if(views.empty()) {
     error = "no view to render";
@@ -487,7 +661,6 @@ inline bool render_png_views(const std::string& file,
   detail::Texture_sampler sampler;
   if(!sampler.init(opt.texture, error))
     return false;
-  detail::Image combined;
   combined.width = opt.width * static_cast<int>(views.size());
   combined.height = opt.height;
   combined.rgb.resize(static_cast<std::size_t>(combined.width) *
@@ -503,7 +676,19 @@ inline bool render_png_views(const std::string& file,
                                           static_cast<std::ptrdiff_t>(i) * opt.width) *
                                              3);
   }
-  return detail::write_png(file, combined, error);
+  return true;
+}
+
+/// Renders several views of `mesh` side by side (`render_views()`) and writes them to the PNG
+/// file `file`. Returns false with a message in `error` if the mesh or the options are invalid,
+/// the texture image cannot be read or the file cannot be written.
+inline bool render_png_views(const std::string& file,
+                             const Render_mesh& mesh,
+                             const Render_options& opt,
+                             const std::vector<View>& views,
+                             std::string& error) {
+  Picture combined;
+  return render_views(mesh, opt, views, combined, error) && write_png(file, combined, error);
 }
 
 /// Renders `mesh` seen along `opt.view` and writes the image to the PNG file `file`. Returns
@@ -547,7 +732,7 @@ inline bool write_checkerboard_png(const std::string& file,
                       3 +
                   static_cast<std::size_t>(k)] = static_cast<unsigned char>(c[k]);
     }
-  return detail::write_png(file, image, error);
+  return detail::write_png_file(file, image, error);
 }
 
 } // namespace cit_render

@@ -26,6 +26,8 @@ cit_add_test(test_generators)
 cit_add_test(test_compatible)
 cit_add_test(test_demo_pairs)
 cit_add_test(test_overlay)
+target_include_directories(test_overlay PRIVATE
+                           ${PROJECT_SOURCE_DIR}/examples/Compatible_intrinsic_triangulations)
 
 # Command-line tests of cit_map (examples/): exit codes, messages and report.json. The examples
 # directory is added after this one, so the guard is the option, not if(TARGET cit_map);

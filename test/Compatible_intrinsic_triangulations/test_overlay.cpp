@@ -3,6 +3,8 @@
 // invariants that do not depend on how they are built.
 #include "test_pairs.h"
 
+#include "map_distortion.h" // examples/: the distortion that cit_map draws
+
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
@@ -162,6 +164,40 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
     REQUIRE(std::abs(pos_b[v].x() - q[0]) + std::abs(pos_b[v].y() - q[1]) +
                 std::abs(pos_b[v].z() - q[2]) <=
             1e-12 * diag[1]);
+  }
+
+  // ---- the distortion per polygon that cit_map draws and writes (map_distortion.h): at least
+  // 4 everywhere (an affine map's symmetric Dirichlet density), and its area-weighted sum is
+  // the CIT's energy (every CIT face is a union of overlay polygons with the same affine map)
+  {
+    std::array<std::vector<cit_render::Vec3>, 2> positions;
+    std::vector<std::vector<int>> polygons;
+    for(auto v : vertices(overlay)) {
+      const auto& pa = overlay.point(v);
+      positions[0].push_back({{pa.x(), pa.y(), pa.z()}});
+      positions[1].push_back({{pos_b[v].x(), pos_b[v].y(), pos_b[v].z()}});
+    }
+    for(auto f : faces(overlay)) {
+      polygons.emplace_back();
+      for(auto v : vertices_around_face(halfedge(f, overlay), overlay))
+        polygons.back().push_back(int(v));
+    }
+    std::vector<double> density, share;
+    cit_render::map_densities(positions, polygons, density, share);
+    double energy = 0, total_share = 0, lowest = HUGE_VAL;
+    for(std::size_t i = 0; i < density.size(); ++i) {
+      energy += density[i] * share[i];
+      total_share += share[i];
+      lowest = std::min(lowest, density[i]);
+    }
+    INFO(name << ": energy from the overlay " << energy << ", CIT " << cit.energy()
+              << ", lowest density " << lowest);
+    REQUIRE(std::abs(total_share - 1) <= 1e-9);
+    REQUIRE(lowest >= 4 * (1 - 1e-9));
+    REQUIRE(std::abs(energy - cit.energy()) <= 1e-7 * cit.energy());
+    const cit_render::Log_scale scale = cit_render::distortion_scale(density, share);
+    REQUIRE(scale.low == 4.);
+    REQUIRE(scale.high >= 4.4);
   }
 
   // ---- the pointwise map agrees with the overlay at every overlay vertex, both ways; in

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# cit_batch: cit_map over a list of pairs (tools/cit_batch). Needs nlohmann-json (Debian:
+# nlohmann-json3-dev) to read the reports; skipped without it.
+find_package(nlohmann_json 3 QUIET)
+if(nlohmann_json_FOUND)
+  add_executable(cit_batch cit_batch/cit_batch.cpp)
+  target_link_libraries(cit_batch PRIVATE nlohmann_json::nlohmann_json cit_project_flags)
+  target_compile_features(cit_batch PRIVATE cxx_std_17)
+  if(CIT_BUILD_TESTS)
+    foreach(case local resume slurm parallel interrupt bad_input)
+      add_test(NAME cit_batch:${case}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cit_batch/test_cit_batch.sh ${case}
+                       $<TARGET_FILE:cit_batch> $<TARGET_FILE:cit_map>
+                       ${CMAKE_CURRENT_BINARY_DIR}/cit_batch_tests)
+      set_tests_properties(cit_batch:${case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+    endforeach()
+  endif()
+else()
+  message(STATUS "CIT: nlohmann_json not found (install nlohmann-json3-dev): cit_batch skipped")
+endif()
