@@ -25,7 +25,10 @@ include(CGAL_Eigen3_support)
 
 add_library(CGAL_CIT INTERFACE)
 add_library(CGAL::Compatible_intrinsic_triangulations ALIAS CGAL_CIT)
-target_include_directories(CGAL_CIT INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+include(GNUInstallDirs)
+target_include_directories(CGAL_CIT INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(CGAL_CIT PROPERTIES EXPORT_NAME Compatible_intrinsic_triangulations)
 target_link_libraries(CGAL_CIT INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 target_compile_features(CGAL_CIT INTERFACE cxx_std_17)
 
@@ -34,6 +37,7 @@ if(CIT_USE_TBB)
   if(TBB_FOUND)
     include(CGAL_TBB_support)
     target_link_libraries(CGAL_CIT INTERFACE CGAL::TBB_support)
+    set(CIT_WITH_TBB ON)
     message(STATUS "CIT: TBB found, parallel loops enabled")
   else()
     message(STATUS "CIT: TBB not found, running serially")
@@ -81,6 +85,29 @@ endif()
 if(CIT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Compatible_intrinsic_triangulations)
 endif()
+# Installation: the headers, the target CGAL::Compatible_intrinsic_triangulations with a CMake
+# package configuration (find_package(CGAL_Compatible_intrinsic_triangulations)), and the tools.
+include(CMakePackageConfigHelpers)
+set(CIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Compatible_intrinsic_triangulations)
+if(NOT CIT_WITH_TBB)
+  set(CIT_WITH_TBB OFF)
+endif()
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_CIT EXPORT CIT_targets)
+install(EXPORT CIT_targets NAMESPACE CGAL:: DESTINATION ${CIT_CMAKE_DIR}
+        FILE CGAL_Compatible_intrinsic_triangulationsTargets.cmake)
+configure_package_config_file(
+  cmake/CGAL_Compatible_intrinsic_triangulationsConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/CGAL_Compatible_intrinsic_triangulationsConfig.cmake
+  INSTALL_DESTINATION ${CIT_CMAKE_DIR})
+write_basic_package_version_file(
+  ${PROJECT_BINARY_DIR}/CGAL_Compatible_intrinsic_triangulationsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/CGAL_Compatible_intrinsic_triangulationsConfig.cmake
+              ${PROJECT_BINARY_DIR}/CGAL_Compatible_intrinsic_triangulationsConfigVersion.cmake
+        DESTINATION ${CIT_CMAKE_DIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/CGAL_Compatible_intrinsic_triangulations)
+
 if(CIT_BUILD_DOC)
   find_package(Doxygen REQUIRED)
   configure_file(${PROJECT_SOURCE_DIR}/doc/Compatible_intrinsic_triangulations/Doxyfile.in

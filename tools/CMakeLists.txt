@@ -6,6 +6,9 @@ if(nlohmann_json_FOUND)
   add_executable(cit_batch cit_batch/cit_batch.cpp)
   target_link_libraries(cit_batch PRIVATE nlohmann_json::nlohmann_json cit_project_flags)
   target_compile_features(cit_batch PRIVATE cxx_std_17)
+  install(TARGETS cit_batch)
+  install(PROGRAMS cit_batch/cit_batch.sbatch
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/CGAL_Compatible_intrinsic_triangulations)
   if(CIT_BUILD_TESTS)
     foreach(case local resume slurm parallel interrupt bad_input)
       add_test(NAME cit_batch:${case}

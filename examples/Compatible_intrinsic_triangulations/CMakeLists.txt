@@ -7,6 +7,7 @@ endfunction()
 
 cit_add_example(signpost_delaunay)
 cit_add_example(cit_map)
+install(TARGETS cit_map)
 
 # uv_atlas_preview, texture_transfer and landmarks_to_map render PNG files with stb (Debian: libstb-dev) and are
 # skipped if stb is absent; cit_map then builds without its PNG outputs (CIT_HAVE_STB unset).

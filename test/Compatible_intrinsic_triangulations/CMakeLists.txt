@@ -53,3 +53,13 @@ cit_add_test(test_stress)
 if(CIT_BUILD_EXAMPLES)
   target_compile_definitions(test_stress PRIVATE CIT_MAP_EXECUTABLE="$<TARGET_FILE:cit_map>")
 endif()
+
+# The installed package: `cmake --install` of this build tree into a prefix, then a small project
+# (install_consumer/) configured with find_package against that prefix, built and run.
+add_test(NAME install:consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/test_install.cmake)
+set_tests_properties(install:consumer PROPERTIES TIMEOUT 600)
