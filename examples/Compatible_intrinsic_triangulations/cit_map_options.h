@@ -251,8 +251,10 @@ output files (in DIR):
                       with --render: the distortion of the map per overlay polygon on A and
                       on B, with its colour bar (from 4 to the density exceeded on 2 % of
                       the area) and the energy
-                      Every picture is 1200 x 600: two opposite views along the surface's
-                      principal axis of least variance, the middle axis up
+                      Every picture is 1200 x 600: two opposite views of A along its
+                      principal axis of least variance (the middle axis up), and of B from the
+                      same sides, turned by the rotation that best aligns B with A through
+                      the map
   A.off, B.off, AtoB.txt, BtoA.txt
                       --demo only: the generated meshes and vertex images, so that
                         cit_map --mesh-a DIR/A.off --mesh-b DIR/B.off \

@@ -67,13 +67,11 @@ struct Log_scale
   }
 };
 
-/// formats a value with at most `digits` significant digits, without exponent when reasonable
+/// formats a value with at most `digits` significant digits (printf's %g: no trailing zeros, an
+/// exponent only where the digits do not reach the decimal point or the value is below 1e-4)
 inline std::string short_number(double value, int digits = 3) {
   char buffer[64];
-  if(value != 0. && (std::abs(value) >= 1e6 || std::abs(value) < 1e-3))
-    std::snprintf(buffer, sizeof(buffer), "%.*e", (std::max)(0, digits - 1), value);
-  else
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+  std::snprintf(buffer, sizeof(buffer), "%.*g", (std::max)(1, digits), value);
   return buffer;
 }
 

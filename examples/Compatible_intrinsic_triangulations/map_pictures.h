@@ -7,8 +7,9 @@
 //   distortion_A.png, distortion_B.png
 //                             the symmetric Dirichlet density of the map per overlay polygon,
 //                             on A and on B, with a colour bar and its scale
-// each 2 views side by side (front and back, along the surface's principal axis of least
-// variance), the landmarks (or anchors) as dots of matching colours on both surfaces.
+// each 2 views side by side (front and back: A along its principal axis of least variance, B
+// from the same side through the best rotation between them), the landmarks (or anchors) as
+// dots of matching colours on both surfaces.
 //
 // The pattern of a side is its texture when it has texture coordinates, else a solid
 // checkerboard in its own 3D coordinates: cubes of a 24th of its bounding-box diagonal,
@@ -56,7 +57,8 @@ struct Map_picture_input
 
 /// Two opposite views of a point set along its principal axis of least variance (front and
 /// back), with the principal axis of middle variance up and oriented so that the longer tail of
-/// the points along it points down (legs below a body); the largest one runs across the image.
+/// the points along it points down (legs below a body); the largest one runs across the image,
+/// oriented the same way by its longer tail.
 inline std::array<View, 2> principal_views(const std::vector<Vec3>& points) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for(const Vec3& p : points)
@@ -68,23 +70,69 @@ inline std::array<View, 2> principal_views(const std::vector<Vec3>& points) {
     cov += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  Eigen::Vector3d view = solver.eigenvectors().col(0), up = solver.eigenvectors().col(1);
-  if(!view.allFinite() || !up.allFinite() || view.norm() == 0. || up.norm() == 0.) {
-    view = Eigen::Vector3d(0, 0, -1);
+  Eigen::Vector3d right = solver.eigenvectors().col(2), up = solver.eigenvectors().col(1);
+  if(!right.allFinite() || !up.allFinite() || right.norm() == 0. || up.norm() == 0.) {
+    right = Eigen::Vector3d(1, 0, 0);
     up = Eigen::Vector3d(0, 1, 0);
   }
-  double third = 0.;
-  for(const Vec3& p : points)
-    third += std::pow((Eigen::Vector3d(p[0], p[1], p[2]) - mean).dot(up), 3);
-  if(third > 0.)
+  double third_up = 0., third_right = 0.;
+  for(const Vec3& p : points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
+    third_up += std::pow(d.dot(up), 3);
+    third_right += std::pow(d.dot(right), 3);
+  }
+  if(third_up > 0.)
     up = -up;
+  if(third_right < 0.)
+    right = -right;
+  const Eigen::Vector3d forward = up.cross(right); // so that right = forward x up
   std::array<View, 2> views;
   for(int k = 0; k < 3; ++k) {
-    views[0].direction[std::size_t(k)] = view[k];
-    views[1].direction[std::size_t(k)] = -view[k];
+    views[0].direction[std::size_t(k)] = forward[k];
+    views[1].direction[std::size_t(k)] = -forward[k];
     views[0].up[std::size_t(k)] = views[1].up[std::size_t(k)] = up[k];
   }
   return views;
+}
+
+/// The rotation R that best aligns corresponding points, b_i - mean(b) ~ R (a_i - mean(a)), in
+/// the least-squares sense (Kabsch's algorithm); the identity if they do not determine one.
+inline Eigen::Matrix3d best_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  const std::size_t n = (std::min)(a.size(), b.size());
+  Eigen::Vector3d ma = Eigen::Vector3d::Zero(), mb = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < n; ++i) {
+    ma += Eigen::Vector3d(a[i][0], a[i][1], a[i][2]);
+    mb += Eigen::Vector3d(b[i][0], b[i][1], b[i][2]);
+  }
+  if(n == 0)
+    return Eigen::Matrix3d::Identity();
+  ma /= double(n);
+  mb /= double(n);
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for(std::size_t i = 0; i < n; ++i)
+    h += (Eigen::Vector3d(a[i][0], a[i][1], a[i][2]) - ma) *
+         (Eigen::Vector3d(b[i][0], b[i][1], b[i][2]) - mb).transpose();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1. : 1.;
+  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+  return r.allFinite() ? r : Eigen::Matrix3d::Identity();
+}
+
+/// `views` turned by the rotation `r`
+inline std::array<View, 2> rotated_views(const std::array<View, 2>& views,
+                                         const Eigen::Matrix3d& r) {
+  std::array<View, 2> out;
+  for(std::size_t i = 0; i < 2; ++i) {
+    const Eigen::Vector3d d =
+        r * Eigen::Vector3d(views[i].direction[0], views[i].direction[1], views[i].direction[2]);
+    const Eigen::Vector3d u = r * Eigen::Vector3d(views[i].up[0], views[i].up[1], views[i].up[2]);
+    for(int k = 0; k < 3; ++k) {
+      out[i].direction[std::size_t(k)] = d[k];
+      out[i].up[std::size_t(k)] = u[k];
+    }
+  }
+  return out;
 }
 
 namespace detail {
@@ -153,15 +201,22 @@ inline bool write_map_pictures(const std::string& directory,
                                std::string& error,
                                Map_picture_times* times = nullptr) {
   const char* side_name[2] = {"A", "B"};
-  std::array<std::array<View, 2>, 2> views{
-      {principal_views(in.positions[0]), principal_views(in.positions[1])}};
+  // A's views from its shape; B's are A's turned by the rotation that best aligns the two
+  // surfaces through the map (the overlay vertices are corresponding points), so that the
+  // pictures of A and B show the same parts from the same side
+  const std::array<View, 2> views_a = principal_views(in.positions[0]);
+  const std::array<std::array<View, 2>, 2> views{
+      {views_a, rotated_views(views_a, best_rotation(in.positions[0], in.positions[1]))}};
   std::vector<double> density, share;
   map_densities(in.positions, in.polygons, density, share);
   // marks: golden-angle hues, the same colour on both sides
   std::array<std::vector<Mark>, 2> marks;
   for(std::size_t i = 0; i < in.marks.size(); ++i) {
-    const std::array<double, 3> c =
-        detail::Texture_sampler::rainbow(std::fmod(0.618034 * double(i), 1.));
+    // golden-ratio steps through the hues, every other one darker, so that neighbours differ
+    std::array<double, 3> c = detail::Texture_sampler::rainbow(std::fmod(0.618034 * double(i), 1.));
+    if(i % 2 == 1)
+      for(double& x : c)
+        x *= 0.6;
     Colour colour{{static_cast<unsigned char>(c[0]), static_cast<unsigned char>(c[1]),
                    static_cast<unsigned char>(c[2])}};
     marks[0].push_back(Mark{in.marks[i].first, colour});
@@ -181,23 +236,22 @@ inline bool write_map_pictures(const std::string& directory,
     return true;
   };
   // the patterns: source side s drawn on side d
+  // one mesh for all pictures: the polygons once, the positions, patterns and colours swapped
+  Render_mesh mesh;
+  mesh.polygons = in.polygons;
   for(int s = 0; s < 2; ++s) {
     const bool textured = !in.uvs[std::size_t(s)].empty();
     const Texture pattern = textured ? in.textures[std::size_t(s)]
                                      : detail::solid_checkerboard(in.positions[std::size_t(s)]);
+    mesh.uvs.clear();
+    mesh.vertex_solid.clear();
+    if(textured)
+      mesh.uvs = in.uvs[std::size_t(s)];
+    else // every overlay vertex is a point of both surfaces: its position on s is its colour
+      mesh.vertex_solid = in.positions[std::size_t(s)];
     for(int d : {s, 1 - s}) {
       const auto start = std::chrono::steady_clock::now();
-      Render_mesh mesh;
       mesh.positions = in.positions[std::size_t(d)];
-      mesh.polygons = in.polygons;
-      if(textured) {
-        mesh.uvs = in.uvs[std::size_t(s)];
-      } else {
-        mesh.solid.resize(in.polygons.size());
-        for(std::size_t i = 0; i < in.polygons.size(); ++i)
-          for(int v : in.polygons[i])
-            mesh.solid[i].push_back(in.positions[std::size_t(s)][std::size_t(v)]);
-      }
       Render_options opt;
       opt.width = opt.height = view_size;
       opt.texture = pattern;
@@ -219,15 +273,15 @@ inline bool write_map_pictures(const std::string& directory,
     }
   }
   const Log_scale scale = distortion_scale(density, share);
+  mesh.uvs.clear();
+  mesh.vertex_solid.clear();
+  mesh.polygon_colours.resize(in.polygons.size());
+  for(std::size_t i = 0; i < in.polygons.size(); ++i)
+    mesh.polygon_colours[i] =
+        std::isfinite(density[i]) ? heat_colour(scale(density[i])) : Colour{{255, 0, 255}};
   for(int d = 0; d < 2; ++d) {
     const auto start = std::chrono::steady_clock::now();
-    Render_mesh mesh;
     mesh.positions = in.positions[std::size_t(d)];
-    mesh.polygons = in.polygons;
-    mesh.polygon_colours.resize(in.polygons.size());
-    for(std::size_t i = 0; i < in.polygons.size(); ++i)
-      mesh.polygon_colours[i] =
-          std::isfinite(density[i]) ? heat_colour(scale(density[i])) : Colour{{255, 0, 255}};
     Render_options opt;
     const int strip = view_size * 4 / 15; // the colour bar's column, right of the views
     opt.width = view_size - strip / 2;

@@ -61,7 +61,8 @@ using Colour = std::array<unsigned char, 3>;
 /// A polygon mesh to draw: vertex positions, polygons as lists of vertex indices (at least 3,
 /// any orientation) and optionally one texture coordinate per polygon corner (`uvs` is either
 /// empty or has exactly the shape of `polygons`), one solid-texture point per polygon corner
-/// (`solid`, the same shape; used by `Texture::SOLID_CHECKERBOARD`) and one colour per polygon
+/// (`solid`, the same shape; or one per vertex, `vertex_solid`; used by
+/// `Texture::SOLID_CHECKERBOARD`) and one colour per polygon
 /// (`polygon_colours`, empty or one per polygon; used when there is no texture).
 struct Render_mesh
 {
@@ -69,6 +70,7 @@ struct Render_mesh
   std::vector<std::vector<int>> polygons;
   std::vector<std::vector<std::array<double, 2>>> uvs;
   std::vector<std::vector<Vec3>> solid;
+  std::vector<Vec3> vertex_solid; ///< one solid-texture point per vertex, used if `solid` is empty
   std::vector<Colour> polygon_colours;
 };
 
@@ -320,6 +322,15 @@ inline bool check_mesh(const Render_mesh& mesh, std::string& error) {
     error = "the solid texture points do not have the shape of the polygons";
     return false;
   }
+  if(!mesh.vertex_solid.empty() && mesh.vertex_solid.size() != mesh.positions.size()) {
+    error = "there is not one solid texture point per vertex";
+    return false;
+  }
+  for(const Vec3& q : mesh.vertex_solid)
+    if(!finite(q)) {
+      error = "a vertex has a non-finite solid texture point";
+      return false;
+    }
   if(!mesh.polygon_colours.empty() && mesh.polygon_colours.size() != mesh.polygons.size()) {
     error = "there is not one colour per polygon";
     return false;
@@ -458,6 +469,7 @@ inline bool render_view(const Render_mesh& mesh,
       colour[3 * i + static_cast<std::size_t>(k)] =
           float(opt.background[static_cast<std::size_t>(k)]);
 
+  const bool vertex_solid = sampler.is_solid() && mesh.solid.empty() && !mesh.vertex_solid.empty();
   const bool solid = sampler.is_solid() && !mesh.solid.empty();
   const bool textured = !solid && sampler.has_texture() && !sampler.is_solid() && !mesh.uvs.empty();
   const bool coloured = !mesh.polygon_colours.empty();
@@ -486,11 +498,15 @@ inline bool render_view(const Render_mesh& mesh,
       const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
       if(!(std::abs(area) > 1e-12))
         continue;
+      const double inverse_area = 1. / area;
       // which triangle edges are polygon edges: opposite a (b-c), opposite b (c-a), opposite c
       const bool real_edge[3] = {true, k + 2 == m, k == 1};
-      const double edge_length[3] = {std::hypot(c[0] - b[0], c[1] - b[1]),
-                                     std::hypot(a[0] - c[0], a[1] - c[1]),
-                                     std::hypot(b[0] - a[0], b[1] - a[1])};
+      double edge_length[3] = {0., 0., 0.}; // for the outlines only
+      if(opt.draw_outlines) {
+        edge_length[0] = std::hypot(c[0] - b[0], c[1] - b[1]);
+        edge_length[1] = std::hypot(a[0] - c[0], a[1] - c[1]);
+        edge_length[2] = std::hypot(b[0] - a[0], b[1] - a[1]);
+      }
       const int x0 = (std::max)(0, static_cast<int>(std::floor((std::min)({a[0], b[0], c[0]}))));
       const int x1 = (std::min)(W - 1, static_cast<int>(std::ceil((std::max)({a[0], b[0], c[0]}))));
       const int y0 = (std::max)(0, static_cast<int>(std::floor((std::min)({a[1], b[1], c[1]}))));
@@ -502,7 +518,7 @@ inline bool render_view(const Render_mesh& mesh,
           const double e[3] = {(c[0] - b[0]) * (py - b[1]) - (c[1] - b[1]) * (px - b[0]),
                                (a[0] - c[0]) * (py - c[1]) - (a[1] - c[1]) * (px - c[0]),
                                (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0])};
-          const double w[3] = {e[0] / area, e[1] / area, e[2] / area};
+          const double w[3] = {e[0] * inverse_area, e[1] * inverse_area, e[2] * inverse_area};
           const double tolerance = -1e-9;
           if(w[0] < tolerance || w[1] < tolerance || w[2] < tolerance)
             continue;
@@ -524,7 +540,15 @@ inline bool render_view(const Render_mesh& mesh,
             for(int j = 0; j < 3; ++j)
               rgb[j] = opt.outline_colour[static_cast<std::size_t>(j)];
           } else {
-            if(solid) {
+            if(vertex_solid) {
+              const Vec3 &t0 = mesh.vertex_solid[std::size_t(poly[corner[0]])],
+                         &t1 = mesh.vertex_solid[std::size_t(poly[corner[1]])],
+                         &t2 = mesh.vertex_solid[std::size_t(poly[corner[2]])];
+              Vec3 q;
+              for(int j = 0; j < 3; ++j)
+                q[j] = w[0] * t0[j] + w[1] * t1[j] + w[2] * t2[j];
+              rgb = sampler.sample_solid(q);
+            } else if(solid) {
               const auto& t = mesh.solid[pi];
               Vec3 q;
               for(int j = 0; j < 3; ++j)
