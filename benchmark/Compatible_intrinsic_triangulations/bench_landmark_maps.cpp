@@ -21,6 +21,7 @@
 //
 // Usage: bench_landmark_maps [--data-dir DIR] [--models 381,382,383,384,385]
 //                            [--variants tutte,reweighted,low_distortion,symmetric_dirichlet]
+//                            [--repair-rounds N] (Initialization_options::patch_repair_rounds)
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
@@ -33,6 +34,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
   std::string data_dir = CIT_SHARED_DATA_DIR;
   std::vector<std::string> models = {"381", "382", "383", "384", "385"};
   std::vector<std::string> variants = {"tutte", "reweighted", "low_distortion"};
+  int repair_rounds = CIT::Initialization_options().patch_repair_rounds;
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
     if(arg == "--data-dir")
@@ -129,6 +132,8 @@ int main(int argc, char** argv) {
       models = split(argv[i + 1]);
     else if(arg == "--variants")
       variants = split(argv[i + 1]);
+    else if(arg == "--repair-rounds")
+      repair_rounds = std::atoi(argv[i + 1]);
     else {
       std::cerr << "unknown option " << arg << "\n";
       return 2;
@@ -174,6 +179,7 @@ int main(int argc, char** argv) {
         Cit cit(a, b);
         CIT::Initialization_options io;
         io.fix_anchors = true;
+        io.patch_repair_rounds = repair_rounds;
         CIT::Error_code ec = CIT::ERROR_NOT_COMPATIBLE;
         double cit_seconds = 0;
         std::size_t builds = 0;

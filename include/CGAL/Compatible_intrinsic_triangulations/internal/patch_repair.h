@@ -21,10 +21,13 @@
 // boundary. The new image of every input vertex inside is its image under psi (A's vertices) or
 // psi^-1 (B's vertices). A CIT is then built again from the repaired images
 // (Compatible_intrinsic_triangulation_3::initialize_from_points()). This resolves shear that
-// flips and merges cannot; it does not spread a protrusion of one surface that the images crowd
-// into a spot of the other (a Tutte embedding of the region shrinks the protrusion again).
+// flips and merges cannot. A Tutte embedding alone would also crowd a protrusion of one surface
+// into a spot of the disk again; each embedding is therefore relaxed by the flip-free
+// minimization of its symmetric Dirichlet energy against the region's intrinsic triangles
+// (internal/seamless_distortion.h), its boundary and anchors held, before psi is formed.
 
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/seamless_distortion.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
@@ -356,9 +359,10 @@ private:
     return int(moved[0].size() + moved[1].size());
   }
 
-  /// both Tutte embeddings, with each anchor inside at the same position on both: one side
+  /// both embeddings, with each anchor inside at the same position on both: free Tutte
+  /// embeddings relaxed together (relax_both()); if that fails, Tutte embeddings alone, one side
   /// embedded freely (mean-value weights, else uniform ones), the other with its anchors fixed
-  /// where the first put them; A first, else B first
+  /// where the first put them, A first, else B first
   bool embed_both(const Patch& PA,
                   const Patch& PB,
                   const std::vector<int>& loopA,
@@ -370,6 +374,24 @@ private:
     const Patch* P[2] = {&PA, &PB};
     const std::vector<int>* loop[2] = {&loopA, &loopB};
     std::unordered_map<int, Vec2>* pos[2] = {&posA, &posB};
+    // both free (mean-value weights, else uniform ones), then relaxed together with the anchors
+    // pulled onto each other
+    {
+      bool free_ok = true;
+      for(int s = 0; s < 2 && free_ok; ++s) {
+        free_ok = false;
+        for(bool uniform : {false, true}) {
+          pos[s]->clear();
+          if(embed(*P[s], *loop[s], param, uniform, {}, *pos[s])) {
+            free_ok = true;
+            break;
+          }
+        }
+      }
+      if(free_ok && relax_both(P, anchors, pos))
+        return true;
+    }
+    // otherwise Tutte embeddings alone: the anchors of one side held where the other put them
     for(int first = 0; first < 2; ++first) {
       const int second = 1 - first;
       auto embed_side = [&](int s, const std::unordered_map<int, Vec2>& fixed) {
@@ -483,6 +505,100 @@ private:
     }
     return true;
   }
+
+  /// lowers the symmetric Dirichlet energy of both embeddings at once, each measured against
+  /// its patch's intrinsic triangles scaled to the embedding's area, with the boundary loops
+  /// held and every anchor inside pulled onto its partner's position and then made exact (the
+  /// flip-free Newton minimization with landmark links of the orbifold embeddings,
+  /// internal/seamless_distortion.h: every iterate has positive areas). A Tutte embedding
+  /// crowds the inside of a protrusion into a spot; the relaxed one spreads it as far as the
+  /// boundary allows, so that psi moves the images of the other side less unevenly. Returns
+  /// false, leaving `pos` unchanged, unless every anchor was made exact and every face of both
+  /// results is counterclockwise by the layout kernel's predicate.
+  bool relax_both(const Patch* P[2],
+                  const std::unordered_set<Vertex_id>& anchors,
+                  std::unordered_map<int, Vec2>* pos[2]) const {
+    namespace O = Orbifold;
+    O::Seamless_mesh mesh[2];
+    std::unordered_map<int, int> index[2]; // interior vertex -> variable
+    std::size_t variables = 0;
+    for(int s = 0; s < 2; ++s) {
+      const Triangulation& t = T(s);
+      for(int v : P[s]->interior_vertices)
+        index[s].emplace(v, int(variables++));
+      double intrinsic_area = 0, embedded_area = 0;
+      for(int f : P[s]->faces) {
+        const std::array<int, 3> w = t.face_vertices(f);
+        intrinsic_area += t.face_area(f);
+        embedded_area +=
+            0.5 * cross(pos[s]->at(w[1]) - pos[s]->at(w[0]), pos[s]->at(w[2]) - pos[s]->at(w[0]));
+      }
+      if(!(intrinsic_area > 0) || !(embedded_area > 0))
+        return false;
+      const double scale = std::sqrt(embedded_area / intrinsic_area);
+      mesh[s].length_scale = std::sqrt(embedded_area);
+      for(int f : P[s]->faces) {
+        const std::array<int, 3> w = t.face_vertices(f);
+        std::array<O::Seam_corner, 3> corners;
+        for(std::size_t k = 0; k < 3; ++k) {
+          const auto it = index[s].find(w[k]);
+          if(it != index[s].end()) {
+            corners[k].variable = it->second;
+          } else { // a boundary vertex, held
+            corners[k].motion.tx = pos[s]->at(w[k]).x;
+            corners[k].motion.ty = pos[s]->at(w[k]).y;
+          }
+        }
+        const std::array<Vec2, 3> r = t.face_layout(f); // corners in face_vertices() order
+        const double l1 = r[1].x * scale, along = r[2].x * scale, height = r[2].y * scale;
+        if(!(l1 > 0) || !(height > 0) || !std::isfinite(along))
+          return false;
+        mesh[s].corners.push_back(corners);
+        mesh[s].inverse_reference.push_back({{1 / l1, -along / (l1 * height), 0, 1 / height}});
+        mesh[s].weight.push_back(t.face_area(f) / intrinsic_area);
+      }
+    }
+    if(variables == 0)
+      return true;
+    std::vector<O::Landmark_link> links;
+    for(Vertex_id x : anchors) {
+      O::Landmark_link l;
+      l.a = index[0].at(c.vertex_of[0].find(x)->second);
+      l.b = index[1].at(c.vertex_of[1].find(x)->second);
+      l.length_scale = std::sqrt(mesh[0].length_scale * mesh[1].length_scale);
+      links.push_back(l);
+    }
+    Eigen::VectorXd x(2 * variables);
+    for(int s = 0; s < 2; ++s)
+      for(const auto& vi : index[s]) {
+        x[2 * vi.second] = pos[s]->at(vi.first).x;
+        x[2 * vi.second + 1] = pos[s]->at(vi.first).y;
+      }
+    O::Seamless_distortion_minimizer minimizer({&mesh[0], &mesh[1]}, links, variables);
+    O::Distortion_options options;
+    options.max_iterations = relaxation_iterations;
+    const O::Distortion_report report = minimizer.minimize(x, options);
+    if(!report.ok || report.links_snapped != links.size())
+      return false;
+    std::unordered_map<int, Vec2> relaxed[2] = {*pos[0], *pos[1]};
+    for(int s = 0; s < 2; ++s) {
+      for(const auto& vi : index[s])
+        relaxed[s][vi.first] = Vec2(x[2 * vi.second], x[2 * vi.second + 1]);
+      for(int f : P[s]->faces) {
+        const std::array<int, 3> w = T(s).face_vertices(f);
+        if(!Tri::left_turn(relaxed[s].at(w[0]), relaxed[s].at(w[1]), relaxed[s].at(w[2])))
+          return false;
+      }
+    }
+    for(int s = 0; s < 2; ++s)
+      pos[s]->swap(relaxed[s]);
+    return true;
+  }
+
+  /// Newton iterations of the relaxation without the anchors' links (each costs a sparse
+  /// factorization of the two patches' size); the energy of a disk with its boundary held levels
+  /// off within a few tens of them
+  static constexpr std::size_t relaxation_iterations = 50;
 
   /// the point of the patch P's side whose embedding position is q: the face of P that
   /// contains q (the largest smallest barycentric coordinate) and q's coordinates in it, on
