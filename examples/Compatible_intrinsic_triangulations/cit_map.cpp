@@ -798,6 +798,7 @@ cit_render::Texture checker_texture() {
 bool render_map_pictures(const fs::path& dir,
                          const Mesh& overlay,
                          const std::array<std::vector<cit_render::Vec3>, 2>& positions,
+                         const std::vector<std::vector<int>>& polygons,
                          const std::array<UV_map, 2>& uv,
                          const std::array<Side_texture, 2>& tex,
                          const Mesh& a,
@@ -808,6 +809,7 @@ bool render_map_pictures(const fs::path& dir,
                          std::string& error) {
   cit_render::Map_picture_input in;
   in.positions = positions;
+  in.polygons = polygons; // the faces of `overlay` in its order
   for(int s = 0; s < 2; ++s)
     if(tex[s].has_uv) {
       if(tex[s].image.empty() || tex[s].image == "checker") {
@@ -817,19 +819,15 @@ bool render_map_pictures(const fs::path& dir,
         in.textures[s].image_file = tex[s].image;
       }
     }
-  for(Mesh::Face_index f : faces(overlay)) {
-    std::vector<int> polygon;
-    std::array<std::vector<std::array<double, 2>>, 2> corners;
-    for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, overlay), overlay)) {
-      polygon.push_back(int(target(h, overlay)));
-      for(int s = 0; s < 2; ++s)
-        if(tex[s].has_uv) // uv[1 - s]: the texture coordinates of s carried to the other side
-          corners[s].push_back({{get(uv[1 - s], h).x(), get(uv[1 - s], h).y()}});
+  for(int s = 0; s < 2; ++s) {
+    if(!tex[s].has_uv)
+      continue;
+    // uv[1 - s]: the texture coordinates of s carried to the other side, per polygon corner
+    for(Mesh::Face_index f : faces(overlay)) {
+      in.uvs[s].emplace_back();
+      for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, overlay), overlay))
+        in.uvs[s].back().push_back({{get(uv[1 - s], h).x(), get(uv[1 - s], h).y()}});
     }
-    in.polygons.push_back(std::move(polygon));
-    for(int s = 0; s < 2; ++s)
-      if(tex[s].has_uv)
-        in.uvs[s].push_back(std::move(corners[s]));
   }
   for(const std::pair<int, int>& m : marks) {
     const K::Point_3 p = a.point(Mesh::Vertex_index(m.first)),
@@ -975,7 +973,7 @@ Overlay_summary write_overlay(const Cit& cit,
 #ifdef CIT_HAVE_STB
   if(render) {
     const auto t = Clock::now();
-    if(!render_map_pictures(dir, overlay, positions, uv, tex, a, b, marks, cit.energy(),
+    if(!render_map_pictures(dir, overlay, positions, polygons, uv, tex, a, b, marks, cit.energy(),
                             r.render_times, error))
       return fail(error);
     r.seconds_render = seconds_since(t);

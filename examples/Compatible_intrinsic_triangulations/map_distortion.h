@@ -94,13 +94,29 @@ inline void map_densities(const std::array<std::vector<Vec3>, 2>& positions,
     const Vec3 n3 = detail::cross3(sub(b, a), sub(c, a));
     return 0.5 * std::sqrt(detail::dot3(n3, n3));
   };
-  // total areas, to scale both surfaces to area 1
+  // per polygon, in one pass: its areas on both sides and its fan triangle of largest area on A
+  // (the map is affine on the polygon, so any triangle of it gives the Jacobian); the totals
+  // scale both surfaces to area 1
+  std::vector<std::array<double, 2>> area(n, {{0., 0.}});
+  std::vector<std::size_t> best(n, 1);
   std::array<double, 2> total{{0., 0.}};
-  for(const auto& poly : polygons)
-    for(int s = 0; s < 2; ++s)
-      for(std::size_t k = 1; k + 1 < poly.size(); ++k)
-        total[s] += area3(positions[s][std::size_t(poly[0])], positions[s][std::size_t(poly[k])],
-                          positions[s][std::size_t(poly[k + 1])]);
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto& poly = polygons[i];
+    double best_area = -1.;
+    for(std::size_t k = 1; k + 1 < poly.size(); ++k)
+      for(int s = 0; s < 2; ++s) {
+        const double a =
+            area3(positions[s][std::size_t(poly[0])], positions[s][std::size_t(poly[k])],
+                  positions[s][std::size_t(poly[k + 1])]);
+        area[i][std::size_t(s)] += a;
+        if(s == 0 && a > best_area) {
+          best_area = a;
+          best[i] = k;
+        }
+      }
+    total[0] += area[i][0];
+    total[1] += area[i][1];
+  }
   if(!(total[0] > 0.) || !(total[1] > 0.))
     return;
   // a triangle's 2D layout: edge vectors (l0, 0) and (x, y)
@@ -117,25 +133,10 @@ inline void map_densities(const std::array<std::vector<Vec3>, 2>& positions,
   };
   for(std::size_t i = 0; i < n; ++i) {
     const auto& poly = polygons[i];
-    // the fan triangle of largest area on A: the map is affine on the polygon
-    std::size_t best = 1;
-    double best_area = -1.;
-    std::array<double, 2> area{{0., 0.}};
-    for(std::size_t k = 1; k + 1 < poly.size(); ++k) {
-      for(int s = 0; s < 2; ++s)
-        area[s] += area3(positions[s][std::size_t(poly[0])], positions[s][std::size_t(poly[k])],
-                         positions[s][std::size_t(poly[k + 1])]);
-      const double a = area3(positions[0][std::size_t(poly[0])], positions[0][std::size_t(poly[k])],
-                             positions[0][std::size_t(poly[k + 1])]);
-      if(a > best_area) {
-        best_area = a;
-        best = k;
-      }
-    }
-    share[i] = 0.5 * (area[0] / total[0] + area[1] / total[1]);
+    share[i] = 0.5 * (area[i][0] / total[0] + area[i][1] / total[1]);
     Eigen::Matrix2d p, q;
-    const std::size_t c[3] = {std::size_t(poly[0]), std::size_t(poly[best]),
-                              std::size_t(poly[best + 1])};
+    const std::size_t c[3] = {std::size_t(poly[0]), std::size_t(poly[best[i]]),
+                              std::size_t(poly[best[i] + 1])};
     if(!layout(positions[0][c[0]], positions[0][c[1]], positions[0][c[2]], 1. / std::sqrt(total[0]),
                p) ||
        !layout(positions[1][c[0]], positions[1][c[1]], positions[1][c[2]], 1. / std::sqrt(total[1]),

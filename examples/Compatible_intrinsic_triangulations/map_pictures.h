@@ -55,12 +55,13 @@ struct Map_picture_input
   double energy = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// Two opposite views of a point set along its principal axis of least variance (front and
-/// back), with the principal axis of middle variance up and oriented so that the longer tail of
-/// the points along it points down (legs below a body); the largest one runs across the image,
-/// oriented the same way by its longer tail.
-inline std::array<View, 2> principal_views(const std::vector<Vec3>& points) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+namespace detail {
+
+// the centroid of `points` and the eigenvectors of their covariance, by increasing eigenvalue
+// (columns); the coordinate axes if the points do not determine them
+inline void
+principal_axes(const std::vector<Vec3>& points, Eigen::Vector3d& mean, Eigen::Matrix3d& axes) {
+  mean = Eigen::Vector3d::Zero();
   for(const Vec3& p : points)
     mean += Eigen::Vector3d(p[0], p[1], p[2]);
   mean /= double((std::max)(std::size_t(1), points.size()));
@@ -69,12 +70,22 @@ inline std::array<View, 2> principal_views(const std::vector<Vec3>& points) {
     const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
     cov += d * d.transpose();
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  Eigen::Vector3d right = solver.eigenvectors().col(2), up = solver.eigenvectors().col(1);
-  if(!right.allFinite() || !up.allFinite() || right.norm() == 0. || up.norm() == 0.) {
-    right = Eigen::Vector3d(1, 0, 0);
-    up = Eigen::Vector3d(0, 1, 0);
-  }
+  axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
+  if(!axes.allFinite() || !(std::abs(axes.determinant()) > 0.5))
+    axes = Eigen::Matrix3d::Identity();
+}
+
+} // namespace detail
+
+/// Two opposite views of a point set along its principal axis of least variance (front and
+/// back), with the principal axis of middle variance up and oriented so that the longer tail of
+/// the points along it points down (legs below a body); the largest one runs across the image,
+/// oriented the same way by its longer tail.
+inline std::array<View, 2> principal_views(const std::vector<Vec3>& points) {
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d axes;
+  detail::principal_axes(points, mean, axes);
+  Eigen::Vector3d right = axes.col(2), up = axes.col(1);
   double third_up = 0., third_right = 0.;
   for(const Vec3& p : points) {
     const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
@@ -143,26 +154,18 @@ inline Texture solid_checkerboard(const std::vector<Vec3>& points) {
   Texture t;
   t.kind = Texture::SOLID_CHECKERBOARD;
   Vec3 lo{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}, hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for(const Vec3& p : points)
-    for(int k = 0; k < 3; ++k) {
-      lo[std::size_t(k)] = (std::min)(lo[std::size_t(k)], p[std::size_t(k)]);
-      hi[std::size_t(k)] = (std::max)(hi[std::size_t(k)], p[std::size_t(k)]);
-      mean[k] += p[std::size_t(k)];
+    for(std::size_t k = 0; k < 3; ++k) {
+      lo[k] = (std::min)(lo[k], p[k]);
+      hi[k] = (std::max)(hi[k], p[k]);
     }
-  mean /= double((std::max)(std::size_t(1), points.size()));
-  const double diagonal = std::sqrt(dot(Vec3{{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}},
-                                        Vec3{{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}}));
+  const Vec3 extent{{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}};
+  const double diagonal = std::sqrt(dot(extent, extent));
   t.solid_cell = diagonal > 0. ? diagonal / 24. : 1.;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for(const Vec3& p : points) {
-    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
-    cov += d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  Eigen::Vector3d axis = solver.eigenvectors().col(2);
-  if(!axis.allFinite() || axis.norm() == 0.)
-    axis = Eigen::Vector3d(1, 0, 0);
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d axes;
+  principal_axes(points, mean, axes);
+  const Eigen::Vector3d axis = axes.col(2);
   double a = HUGE_VAL, b = -HUGE_VAL;
   for(const Vec3& p : points) {
     const double x = axis.dot(Eigen::Vector3d(p[0], p[1], p[2]));
@@ -235,10 +238,18 @@ inline bool write_map_pictures(const std::string& directory,
           name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return true;
   };
-  // the patterns: source side s drawn on side d
   // one mesh for all pictures: the polygons once, the positions, patterns and colours swapped
   Render_mesh mesh;
   mesh.polygons = in.polygons;
+  // the two views of side d with the options `opt` (size, texture, shading), the marks added
+  auto render_side = [&](int d, Render_options opt, Picture& picture) {
+    mesh.positions = in.positions[std::size_t(d)];
+    opt.marks = marks[std::size_t(d)];
+    opt.mark_radius = (std::max)(3., view_size / 100.);
+    const std::array<View, 2>& v = views[std::size_t(d)];
+    return render_views(mesh, opt, {v[0], v[1]}, picture, error);
+  };
+  // the patterns: source side s drawn on side d
   for(int s = 0; s < 2; ++s) {
     const bool textured = !in.uvs[std::size_t(s)].empty();
     const Texture pattern = textured ? in.textures[std::size_t(s)]
@@ -251,15 +262,11 @@ inline bool write_map_pictures(const std::string& directory,
       mesh.vertex_solid = in.positions[std::size_t(s)];
     for(int d : {s, 1 - s}) {
       const auto start = std::chrono::steady_clock::now();
-      mesh.positions = in.positions[std::size_t(d)];
       Render_options opt;
       opt.width = opt.height = view_size;
       opt.texture = pattern;
-      opt.marks = marks[std::size_t(d)];
-      opt.mark_radius = (std::max)(3., view_size / 100.);
       Picture picture;
-      const std::array<View, 2>& v = views[std::size_t(d)];
-      if(!render_views(mesh, opt, {v[0], v[1]}, picture, error))
+      if(!render_side(d, opt, picture))
         return false;
       const std::string name =
           d == s ? std::string("map_") + side_name[s] + ".png"
@@ -281,18 +288,14 @@ inline bool write_map_pictures(const std::string& directory,
         std::isfinite(density[i]) ? heat_colour(scale(density[i])) : Colour{{255, 0, 255}};
   for(int d = 0; d < 2; ++d) {
     const auto start = std::chrono::steady_clock::now();
-    mesh.positions = in.positions[std::size_t(d)];
     Render_options opt;
     const int strip = view_size * 4 / 15; // the colour bar's column, right of the views
     opt.width = view_size - strip / 2;
     opt.height = view_size;
     opt.texture.kind = Texture::NONE;
     opt.ambient = 0.55;
-    opt.marks = marks[std::size_t(d)];
-    opt.mark_radius = (std::max)(3., view_size / 100.);
     Picture views_only;
-    const std::array<View, 2>& v = views[std::size_t(d)];
-    if(!render_views(mesh, opt, {v[0], v[1]}, views_only, error))
+    if(!render_side(d, opt, views_only))
       return false;
     Picture picture = widened(views_only, 2 * view_size - views_only.width, opt.background);
     draw_colour_bar(picture, picture.width - 4, picture.height / 6, picture.height / 2, scale,

@@ -80,12 +80,11 @@ builds, largest landmark error (fraction of the bounding-box diagonal), wall tim
 (resident set of the cit_map process) and cit_map's exit code.
 
 exit codes: 0 every pair run (whatever its outcome), 1 some pair could not be started or was
-interrupted, 2 bad input (options, PAIRS.csv, OUT).
+interrupted, or the table could not be written, 2 bad input (options, PAIRS.csv, OUT).
 )";
 
 struct Pair_row
 {
-  int line = 0; // in PAIRS.csv
   std::string name;
   std::map<std::string, std::string> cells;
 };
@@ -180,7 +179,6 @@ std::string read_pairs(const fs::path& file, std::vector<Pair_row>& rows) {
       return where + std::to_string(fields.size()) + " fields, the header has " +
              std::to_string(header.size());
     Pair_row row;
-    row.line = number;
     for(std::size_t i = 0; i < header.size(); ++i)
       if(!fields[i].empty())
         row.cells[header[i]] = fields[i];
@@ -382,8 +380,9 @@ std::string number_text(const Json& v, int precision) {
   return os.str();
 }
 
-// Writes OUT/summary.csv and OUT/summary.md; returns the Markdown table.
-std::string summarize(const std::vector<Pair_row>& rows, const fs::path& out_root, bool& ok) {
+// Writes OUT/summary.csv and OUT/summary.md, the Markdown one also into `table`; false if they
+// cannot be written.
+bool summarize(const std::vector<Pair_row>& rows, const fs::path& out_root, std::string& table) {
   const std::vector<std::string> columns = {
       "name",         "status",         "cit_built",     "initial_energy", "final_energy",
       "optimization", "steps",          "failed_trials", "trials",         "landmark_error_max",
@@ -395,7 +394,6 @@ std::string summarize(const std::vector<Pair_row>& rows, const fs::path& out_roo
   md << "| pair | status | CIT | initial energy | final energy | optimization | steps | failed / "
         "total trials | landmark error | time (s) | memory (MB) | exit |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  ok = true;
   for(const Pair_row& row : rows) {
     const fs::path dir = out_root / "pairs" / row.name;
     Json report, batch;
@@ -417,7 +415,6 @@ std::string summarize(const std::vector<Pair_row>& rows, const fs::path& out_roo
     v[0] = row.name;
     if(!has_batch) {
       v[1] = "not run";
-      ok = false;
     } else if(!has_report) {
       v[1] = "no report";
     } else {
@@ -462,14 +459,14 @@ std::string summarize(const std::vector<Pair_row>& rows, const fs::path& out_roo
        << " | " << v[5] << " | " << v[6] << " | " << trials << " | " << v[9] << " | " << v[10]
        << " | " << v[11] << " | " << v[12] << " |\n";
   }
+  table = md.str();
   if(!write_text(out_root / "summary.csv", csv.str()) ||
-     !write_text(out_root / "summary.md", md.str()))
-  {
+     !write_text(out_root / "summary.md", table)) {
     std::cerr << "cit_batch: cannot write " << out_root / "summary.csv"
               << " or summary.md\n";
-    ok = false;
+    return false;
   }
-  return md.str();
+  return true;
 }
 
 bool parse_count(const std::string& s, long lo, long hi, long& value) {
@@ -619,8 +616,9 @@ int main(int argc, char** argv) {
   }
   if(only_row > 0)
     return all_ok ? 0 : 1;
-  bool complete = true;
-  const std::string table = summarize(rows, out_root, complete);
+  std::string table;
+  if(!summarize(rows, out_root, table))
+    return 1;
   if(!quiet)
     std::cout << "\n"
               << table << "\ncit_batch: " << (out_root / "summary.csv").string() << ", "

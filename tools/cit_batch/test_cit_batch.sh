@@ -71,12 +71,12 @@ local)
 resume)
   write_list
   "$cit_batch" --quiet --jobs 2 --threads 1 --cit-map "$cit_map" pairs.csv out
-  before=$(stat -c %Y.%N out/pairs/torus/report.json; stat -c %y out/pairs/torus/report.json)
+  before=$(stat -c %y out/pairs/torus/report.json)
   rm out/pairs/ellipsoid/batch.json # as if interrupted
   sleep 1
   "$cit_batch" --jobs 2 --threads 1 --cit-map "$cit_map" pairs.csv out > stdout.txt
   grep -q "1 pair(s) to run, 2 already finished" stdout.txt || fail "$(cat stdout.txt)"
-  after=$(stat -c %Y.%N out/pairs/torus/report.json; stat -c %y out/pairs/torus/report.json)
+  after=$(stat -c %y out/pairs/torus/report.json)
   [ "$before" = "$after" ] || fail "a finished pair was run again"
   check_summary out
   "$cit_batch" --rerun --jobs 2 --threads 1 --cit-map "$cit_map" pairs.csv out > stdout.txt

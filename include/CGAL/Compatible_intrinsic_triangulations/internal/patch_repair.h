@@ -595,9 +595,9 @@ private:
     return true;
   }
 
-  /// Newton iterations of the relaxation without the anchors' links (each costs a sparse
-  /// factorization of the two patches' size); the energy of a disk with its boundary held levels
-  /// off within a few tens of them
+  /// Newton iterations of the relaxation's first stage, before the anchors' links are pulled
+  /// (each costs a sparse factorization of the two patches' size); the energy of a disk with
+  /// its boundary held levels off within a few tens of them
   static constexpr std::size_t relaxation_iterations = 50;
 
   /// the point of the patch P's side whose embedding position is q: the face of P that
