@@ -23,3 +23,8 @@ add_executable(bench_landmark_maps bench_landmark_maps.cpp)
 target_link_libraries(bench_landmark_maps PRIVATE CGAL::Compatible_intrinsic_triangulations
                                                   cit_project_flags)
 target_compile_definitions(bench_landmark_maps PRIVATE CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}")
+
+add_executable(bench_genus bench_genus.cpp)
+target_link_libraries(bench_genus PRIVATE CGAL::Compatible_intrinsic_triangulations
+                                          cit_project_flags)
+target_compile_definitions(bench_genus PRIVATE CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}")

@@ -22,6 +22,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
+#include <CGAL/Compatible_intrinsic_triangulations/demo_pair_of_genus.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
 #include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
@@ -494,6 +495,73 @@ private:
   std::vector<std::size_t> m_parent;
 };
 
+// Why a manifold polygon soup with an edge traversed twice in one direction (`twice`) is no
+// oriented surface: if every edge has two faces and the Euler characteristic V - E + F of the
+// used vertices is odd, it is no closed orientable surface at all (a closed orientable surface
+// has 2 - 2g); if the faces cannot be reoriented consistently (a search across the edges finds a
+// face that must be flipped both ways) it is not orientable (a Klein bottle or a projective
+// plane with handles); otherwise the faces are only inconsistently oriented.
+std::string orientation_problem(std::size_t point_count,
+                                const std::vector<std::vector<std::size_t>>& polygons,
+                                const std::map<std::pair<std::size_t, std::size_t>, int>& edges,
+                                const std::pair<std::size_t, std::size_t>& twice) {
+  const std::string inconsistent = "inconsistent orientation: two faces traverse the edge from "
+                                   "vertex " +
+                                   std::to_string(twice.first) + " to vertex " +
+                                   std::to_string(twice.second) + " in the same direction";
+  bool closed = true;
+  for(const auto& e : edges)
+    closed = closed && e.second == 2;
+  std::vector<char> used(point_count, 0);
+  for(const std::vector<std::size_t>& f : polygons)
+    for(std::size_t v : f)
+      used[v] = 1;
+  const long long chi = (long long)std::count(used.begin(), used.end(), 1) -
+                        (long long)edges.size() + (long long)polygons.size();
+  if(closed && chi % 2 != 0)
+    return "Euler characteristic V - E + F = " + std::to_string(chi) +
+           " is odd: not a closed orientable surface (those of genus g have 2 - 2g) but a "
+           "non-orientable one, such as a projective plane";
+  // orientability: give each face a sign so that neighbours traverse shared edges oppositely
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, bool>>> sides;
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t k = 0; k < polygons[f].size(); ++k) {
+      const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % polygons[f].size()];
+      sides[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+    }
+  std::vector<int> sign(polygons.size(), 0);
+  for(std::size_t start = 0; start < polygons.size(); ++start) {
+    if(sign[start] != 0)
+      continue;
+    sign[start] = 1;
+    std::vector<std::size_t> stack(1, start);
+    while(!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for(std::size_t k = 0; k < polygons[f].size(); ++k) {
+        const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % polygons[f].size()];
+        const bool forward = a < b;
+        for(const auto& side : sides[{std::min(a, b), std::max(a, b)}]) {
+          if(side.first == f)
+            continue;
+          // the neighbour must traverse the edge the other way once both signs are applied
+          const int wanted = side.second == forward ? -sign[f] : sign[f];
+          if(sign[side.first] == 0) {
+            sign[side.first] = wanted;
+            stack.push_back(side.first);
+          } else if(sign[side.first] != wanted) {
+            return "not orientable: no orientation of the faces is consistent (a surface such "
+                   "as a Klein bottle; Euler characteristic V - E + F = " +
+                   std::to_string(chi) + ")";
+          }
+        }
+      }
+    }
+  }
+  return inconsistent + " (the faces can be reoriented consistently, e.g. with "
+                        "CGAL::Polygon_mesh_processing::orient_polygon_soup())";
+}
+
 // Why a file that CGAL::IO::read_polygon_mesh() refuses is not a surface: read as a polygon
 // soup, the first non-manifold edge (more than two faces), non-manifold vertex (faces in several
 // fans) or edge traversed twice in one direction (inconsistent orientation), by vertex indices
@@ -522,9 +590,7 @@ std::string soup_problem(const std::string& file) {
              std::to_string(e.first.second);
   for(const auto& e : directed)
     if(e.second > 1)
-      return "inconsistent orientation: two faces traverse the edge from vertex " +
-             std::to_string(e.first.first) + " to vertex " + std::to_string(e.first.second) +
-             " in the same direction";
+      return orientation_problem(points.size(), polygons, undirected, e.first);
   // the fans around each vertex: its corners, joined where they share a neighbour
   for(std::size_t v = 0; v < points.size(); ++v) {
     const auto& corners = link[v];
@@ -1730,13 +1796,23 @@ Run_result run_demo(const std::string& kind,
   Mesh a, b;
   Image_map a_to_b = a.add_property_map<Mesh::Vertex_index, Face_location>("v:demo_image").first;
   Image_map b_to_a = b.add_property_map<Mesh::Vertex_index, Face_location>("v:demo_image").first;
-  CIT::Demo_pair_options demo_options;
-  demo_options.target_faces = opt.demo_faces;
+  const int genus = cit_map_options::demo_genus(kind);
+  CGAL_assertion(genus < 2 || cit_map_options::demo_minimum_faces(genus) ==
+                                  CIT::demo_pair_of_genus_minimum_faces(genus));
   std::string description;
-  if(kind == "genus0")
-    description = CIT::make_demo_pair_genus0(a, b, a_to_b, b_to_a, demo_options).description;
-  else
-    description = CIT::make_demo_pair_genus1(a, b, a_to_b, b_to_a, demo_options).description;
+  if(genus < 2) {
+    CIT::Demo_pair_options demo_options;
+    demo_options.target_faces = opt.demo_faces;
+    description = genus == 0
+                      ? CIT::make_demo_pair_genus0(a, b, a_to_b, b_to_a, demo_options).description
+                      : CIT::make_demo_pair_genus1(a, b, a_to_b, b_to_a, demo_options).description;
+  } else {
+    CIT::Demo_pair_of_genus_options demo_options;
+    demo_options.genus = genus;
+    demo_options.target_faces = opt.demo_faces;
+    demo_options.anchors = 4;
+    description = CIT::make_demo_pair_of_genus(a, b, a_to_b, b_to_a, demo_options).description;
+  }
 
   Pair_inputs in;
   in.mesh_a = (dir / "A.off").string();

@@ -32,7 +32,7 @@ struct Options
   std::vector<std::size_t> cones;          // --cones: positions in the landmark lists
   bool low_distortion_initial_map = false; // --initial-map low-distortion
   std::string data_dir;
-  std::vector<std::string> demos; // "genus0", "genus1"
+  std::vector<std::string> demos; // "genus0", "genus1", ..., "genus20"
   std::size_t demo_faces = 2000;
   std::string out = "cit_out";
   long steps = -1;                     // optimizer steps; negative: until converged
@@ -52,13 +52,40 @@ struct Options
   bool help = false;
 };
 
+// The largest genus of a built-in demo pair (--demo genusG).
+constexpr int max_demo_genus = 20;
+
+// The genus G of a demo kind "genusG" (G from 0 to max_demo_genus, no leading zero), or -1.
+inline int demo_genus(const std::string& kind) {
+  const std::string prefix = "genus";
+  if(kind.size() <= prefix.size() || kind.compare(0, prefix.size(), prefix) != 0)
+    return -1;
+  const std::string digits = kind.substr(prefix.size());
+  if(digits.size() > 2 || (digits.size() == 2 && digits[0] == '0'))
+    return -1;
+  int g = 0;
+  for(char c : digits) {
+    if(c < '0' || c > '9')
+      return -1;
+    g = 10 * g + (c - '0');
+  }
+  return g <= max_demo_genus ? g : -1;
+}
+
+// The smallest --demo-faces of the demo of genus g: 20 for the sphere and torus pairs of
+// demo_pairs.h, from genus 2 four times the faces of the base plate of demo_pair_of_genus.h
+// (demo_pair_of_genus_minimum_faces(), which cit_map checks against this).
+inline std::size_t demo_minimum_faces(int genus) {
+  return genus < 2 ? 20 : 4 * (36 * std::size_t(genus) + 28);
+}
+
 inline void print_help(std::ostream& os) {
   os << R"(usage:
   cit_map --mesh-a A --mesh-b B --map-ab AtoB.txt --map-ba BtoA.txt [options]
   cit_map --mesh-a A --mesh-b B --landmarks-a FILE --landmarks-b FILE [--cones i,j,k[,l]]
           [options]
   cit_map --data-dir DIR [options]
-  cit_map --demo [genus0|genus1] [--demo-faces N] [options]
+  cit_map --demo [genus0|genus1|genus2|...|genus20] [--demo-faces N] [options]
   cit_map --help
 
 examples:
@@ -104,10 +131,14 @@ inputs (exactly one of the three forms):
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
                       plus DIR/AtoB.txt and DIR/BtoA.txt
-  --demo [KIND]       a built-in generated pair with analytic vertex images (demo_pairs.h):
-                      genus0 (ellipsoid / bumpy ellipsoid) or genus1 (two different tori). Without
-                      KIND both run one after the other, in OUT/genus0 and OUT/genus1.
-  --demo-faces N      approximate number of faces of each demo mesh (default 2000, at least 20)
+  --demo [KIND]       a built-in generated pair with vertex images: genus0 (ellipsoid / bumpy
+                      ellipsoid) or genus1 (two different tori), with analytic images
+                      (demo_pairs.h); genus2 to genus20: a plate with G holes smoothed by Loop
+                      subdivision, remeshed twice, the second deformed, closest-point images
+                      and 4 anchors (demo_pair_of_genus.h). Without KIND genus0 and genus1 run
+                      one after the other, in OUT/genus0 and OUT/genus1.
+  --demo-faces N      approximate number of faces of each demo mesh (default 2000, at least 20;
+                      from genus 2 at least 144 G + 112)
 
 options:
   --out DIR           output directory (default cit_out), created if needed. Refused if DIR is an
@@ -354,8 +385,9 @@ inline std::string parse_arguments(int argc, char** argv, Options& o) {
       error = set_mode(Options::DEMO);
       if(error.empty() && i + 1 < argc && argv[i + 1][0] != '-') {
         const std::string kind = argv[++i];
-        if(kind != "genus0" && kind != "genus1")
-          error = "unknown demo '" + kind + "' (expected genus0 or genus1)";
+        if(demo_genus(kind) < 0)
+          error = "unknown demo '" + kind + "' (expected genus0, genus1, ..., genus" +
+                  std::to_string(max_demo_genus) + ")";
         else
           o.demos.assign(1, kind);
       }
@@ -470,8 +502,14 @@ inline std::string parse_arguments(int argc, char** argv, Options& o) {
     o.demos = {"genus0", "genus1"};
   if(o.mode != Options::DEMO && o.demo_faces != 2000)
     return "--demo-faces needs --demo";
+  for(const std::string& kind : o.demos) {
+    const std::size_t minimum = demo_minimum_faces(demo_genus(kind));
+    if(o.demo_faces < minimum)
+      return "--demo-faces " + std::to_string(o.demo_faces) + " is too few for --demo " + kind +
+             " (at least " + std::to_string(minimum) + ")";
+  }
   if((!o.checkpoint.empty() || !o.resume.empty()) && o.demos.size() > 1)
-    return "--checkpoint and --resume need a single pair (--demo genus0 or --demo genus1)";
+    return "--checkpoint and --resume need a single pair (--demo KIND)";
   if((!o.checkpoint.empty() || !o.resume.empty()) && o.steps == 0)
     return "--checkpoint and --resume need optimizer steps (not --steps 0)";
 #ifndef CIT_HAVE_STB

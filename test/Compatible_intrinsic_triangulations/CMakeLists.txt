@@ -26,6 +26,7 @@ cit_add_test(test_generators)
 cit_add_test(test_compatible)
 cit_add_test(test_demo_pairs)
 cit_add_test(test_overlay)
+cit_add_test(test_genus)
 target_include_directories(test_overlay PRIVATE
                            ${PROJECT_SOURCE_DIR}/examples/Compatible_intrinsic_triangulations)
 
@@ -33,7 +34,7 @@ target_include_directories(test_overlay PRIVATE
 # directory is added after this one, so the guard is the option, not if(TARGET cit_map);
 # $<TARGET_FILE:cit_map> is resolved at generation time.
 if(CIT_BUILD_EXAMPLES)
-  foreach(case help demo missing_mesh malformed_map bad_meshes cit_failed data_dir out_is_input landmarks
+  foreach(case help demo demo_genus missing_mesh malformed_map bad_meshes cit_failed data_dir out_is_input landmarks
                landmarks_fallback bad_landmarks overlay texture render optimize resume energy_flips
                interrupt terminate hangup second_signal)
     add_test(NAME cit_map:${case}

@@ -209,6 +209,38 @@ elseif(CASE STREQUAL "demo")
   endif()
   expect_status("${p}/report.json" ok)
 
+elseif(CASE STREQUAL "demo_genus")
+  # a genus-3 demo pair (demo_pair_of_genus.h) with its 4 anchors kept through 3 steps
+  run(0 --demo genus3 --demo-faces 600 --steps 3 --fix-anchors --out "${dir}/g3")
+  set(r "${dir}/g3/report.json")
+  file(READ "${r}" report_text)
+  expect_match("${report_text}" "genus 3 plate with 3 holes" "report.json")
+  expect_status("${r}" ok)
+  if(NOT CMAKE_VERSION VERSION_LESS 3.19)
+    json_get(genus_a "${r}" input a genus)
+    json_get(genus_b "${r}" input b genus)
+    json_get(valid "${r}" cit valid)
+    json_get(steps "${r}" optimization steps)
+    if(NOT genus_a STREQUAL "3" OR NOT genus_b STREQUAL "3" OR NOT valid STREQUAL "ON"
+       OR NOT steps STREQUAL "3")
+      message(FATAL_ERROR "${r}: genus ${genus_a}/${genus_b}, valid ${valid}, steps ${steps}")
+    endif()
+  endif()
+  # the anchors: rows of weight exactly 1 in the given images, the same in the optimized ones
+  foreach(map AtoB BtoA)
+    file(STRINGS "${dir}/g3/${map}.txt" given REGEX "^[0-9]+ [0-9]+ 1$")
+    file(STRINGS "${dir}/g3/${map}_optimized.txt" optimized REGEX "^[0-9]+ [0-9]+ 1$")
+    list(LENGTH given count)
+    if(NOT count EQUAL 4 OR NOT "${given}" STREQUAL "${optimized}")
+      message(FATAL_ERROR "${map}: anchors ${given} given, ${optimized} after optimization")
+    endif()
+  endforeach()
+  # demos that do not exist, and too few faces for a genus
+  run(2 --demo genus21)
+  expect_match("${err}" "unknown demo 'genus21' \\(expected genus0, genus1, \\.\\.\\., genus20\\)" "stderr")
+  run(2 --demo genus5 --demo-faces 100)
+  expect_match("${err}" "--demo-faces 100 is too few for --demo genus5 \\(at least 832\\)" "stderr")
+
 elseif(CASE STREQUAL "missing_mesh")
   make_pair()
   run(2 --mesh-a "${dir}/no_such_mesh.off" --mesh-b "${pair}/B.off" --map-ab "${pair}/AtoB.txt"
@@ -258,7 +290,40 @@ elseif(CASE STREQUAL "bad_meshes")
   # a face that is not flat but too flat for double lengths: sides 1, 0.5, 0.5 after rounding
   file(WRITE "${dir}/flat.off" "OFF\n4 4 0\n0 0 0\n1 0 0\n0.5 1e-17 0\n0.5 0.3 1\n"
                                "${tetra_faces}")
-  foreach(bad two pinched open duplicate flat)
+  # the 6-vertex projective plane: closed, Euler characteristic 1 (odd), not orientable
+  file(WRITE "${dir}/rp2.off" "OFF\n6 10 0\n1 0 0\n0 1 0\n0 0 1\n1 1 0\n0 1 1\n1 0 1\n"
+                              "3 0 1 2\n3 0 2 3\n3 0 3 4\n3 0 4 5\n3 0 5 1\n"
+                              "3 1 2 4\n3 2 3 5\n3 3 4 1\n3 4 5 2\n3 5 1 3\n")
+  # a Klein bottle: a 5 x 4 torus grid glued with a flip, Euler characteristic 0, not orientable
+  set(klein "OFF\n20 40 0\n")
+  foreach(i RANGE 4)
+    foreach(j RANGE 3)
+      math(EXPR z "${i} * 10 + ${j} * 3")
+      string(APPEND klein "${i} ${j} 0.${z}\n")
+    endforeach()
+  endforeach()
+  foreach(i RANGE 4)
+    foreach(j RANGE 3)
+      math(EXPR j1 "(${j} + 1) % 4")
+      math(EXPR a "${i} * 4 + ${j}")
+      math(EXPR d "${i} * 4 + ${j1}")
+      if(i EQUAL 4) # across the seam, (5, j) is (0, -j)
+        math(EXPR b "(4 - ${j}) % 4")
+        math(EXPR c "(4 - ${j1}) % 4")
+      else()
+        math(EXPR b "(${i} + 1) * 4 + ${j}")
+        math(EXPR c "(${i} + 1) * 4 + ${j1}")
+      endif()
+      string(APPEND klein "3 ${a} ${b} ${c}\n3 ${a} ${c} ${d}\n")
+    endforeach()
+  endforeach()
+  file(WRITE "${dir}/klein.off" "${klein}")
+  # a closed genus-0 surface against the torus B: a genus mismatch
+  file(WRITE "${dir}/sphere.off" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n${tetra_faces}")
+  # a tetrahedron with one face reversed: orientable, only inconsistently oriented
+  file(WRITE "${dir}/reversed.off" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                   "3 0 1 2\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  foreach(bad two pinched open duplicate flat rp2 klein sphere reversed)
     run(2 --mesh-a "${dir}/${bad}.off" --mesh-b "${pair}/B.off" --map-ab "${pair}/AtoB.txt"
         --map-ba "${pair}/BtoA.txt" --out "${dir}/out_${bad}")
     set(err_${bad} "${err}")
@@ -269,6 +334,10 @@ elseif(CASE STREQUAL "bad_meshes")
   expect_match("${err_open}" "open\\.off\\): The input mesh is not closed.*\\(3 boundary edges\\)" "stderr")
   expect_match("${err_duplicate}" "duplicate\\.off\\): .*duplicate vertices" "stderr")
   expect_match("${err_flat}" "flat\\.off\\): .*strict triangle inequality" "stderr")
+  expect_match("${err_rp2}" "rp2\\.off: cannot read a polygon mesh \\(Euler characteristic V - E \\+ F = 1 is odd: not a closed orientable surface" "stderr")
+  expect_match("${err_klein}" "klein\\.off: cannot read a polygon mesh \\(not orientable: .*Klein bottle; Euler characteristic V - E \\+ F = 0" "stderr")
+  expect_match("${err_reversed}" "reversed\\.off: cannot read a polygon mesh \\(inconsistent orientation: .* \\(the faces can be reoriented consistently" "stderr")
+  expect_match("${err_sphere}" "The two input meshes have different genus \\(A: genus 0, B: genus 1\\)" "stderr")
 
 elseif(CASE STREQUAL "cit_failed")
   # B with every face reversed: the images now reverse orientation, no CIT exists (exit 1)

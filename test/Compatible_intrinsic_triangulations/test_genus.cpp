@@ -280,6 +280,20 @@ TEST_CASE("genus-5 pair: the CIT builds and is valid", "[genus]") {
   check_overlay(cit, p, 5);
 }
 
+TEST_CASE("the smallest pairs of genus 2 to 20 build", "[genus]") {
+  for(int genus : {2, 3, 4, 6, 8, 12, 20}) {
+    Genus_pair p(genus, CIT::demo_pair_of_genus_minimum_faces(genus), 4);
+    INFO(p.result.description);
+    REQUIRE(euler_characteristic(p.a) == 2 - 2 * genus);
+    REQUIRE(euler_characteristic(p.b) == 2 - 2 * genus);
+    CHECK(check_images(p.a, p.b, p.a_to_b, p.b_to_a) == p.result.vertex_images);
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_to_b, p.b_to_a) == CIT::OK);
+    std::ostringstream why;
+    CHECK(cit.is_valid(p.a_to_b, p.b_to_a, &why));
+  }
+}
+
 TEST_CASE("genus-0 and genus-1 plates", "[genus]") {
   for(int genus : {0, 1}) {
     Genus_pair p(genus, 800, 2);
@@ -293,7 +307,7 @@ TEST_CASE("genus-0 and genus-1 plates", "[genus]") {
 }
 
 TEST_CASE("a genus mismatch is refused", "[genus]") {
-  Genus_pair two(2, 400, 0), three(3, 400, 0);
+  Genus_pair two(2, 600, 0), three(3, 600, 0);
   Cit cit(two.a, three.b);
   CHECK(cit.error_code(1) == CIT::ERROR_GENUS_MISMATCH);
   CHECK(cit.initialize(two.a_to_b, three.b_to_a) != CIT::OK);

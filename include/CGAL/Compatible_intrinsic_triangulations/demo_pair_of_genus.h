@@ -79,9 +79,14 @@ struct Demo_pair_of_genus_result
 
 /// \ingroup PkgCITGenerators
 /// returns the smallest `Demo_pair_of_genus_options::target_faces` that
-/// `make_demo_pair_of_genus()` accepts for `genus`: the number of faces of its base plate.
+/// `make_demo_pair_of_genus()` accepts for `genus`: four times the \f$36 g + 28\f$ faces of its
+/// base plate. Coarser remeshings no longer resolve the rims of the holes: the two meshes are
+/// then apart by a good part of an edge length, the closest-point images of nearby vertices of A
+/// and B can disagree on their order, and such images are no bijection (measured: at three
+/// times the plate, genus 2 gives one incompatible quad; from four times, every genus from 2 to
+/// 20 builds, with 0, 4 or 12 anchors).
 inline std::size_t demo_pair_of_genus_minimum_faces(int genus) {
-  return genus < 0 ? 0 : 36 * std::size_t(genus) + 28;
+  return genus < 0 ? 0 : 4 * (36 * std::size_t(genus) + 28);
 }
 
 #ifndef DOXYGEN_RUNNING
@@ -224,8 +229,15 @@ inline K::Vector_3 vertex_normal(const Mesh& m, V v) {
   return l > 0 ? n / l : n;
 }
 
-// The closest point of `m` to p, as a location (barycentric weights clamped to [0, 1] and
-// renormalized).
+// The smallest barycentric weight of an image that is not an anchor: a closest point at a
+// vertex or on an edge of the other mesh (where that mesh is convex, or where the two meshes
+// cross) is moved this far inside the face, so that no image is a vertex-to-vertex image by
+// accident and none lies exactly on an edge (1e-4 of the face's size; the correspondence is
+// only approximate at the scale of the distance between the meshes anyway).
+constexpr double minimum_weight = 1e-4;
+
+// The closest point of `m` to p, as a location (barycentric weights clamped to
+// [minimum_weight, 1] and renormalized).
 inline Location locate(const Mesh& m, const Tree& tree, const K::Point_3& p) {
   const auto hit = tree.closest_point_and_primitive(p);
   Location loc;
@@ -239,7 +251,7 @@ inline Location locate(const Mesh& m, const Tree& tree, const K::Point_3& p) {
   std::array<double, 3> w{1. - w1 - w2, w1, w2};
   double sum = 0.;
   for(double& x : w) {
-    x = (std::min)(1., (std::max)(0., x));
+    x = (std::min)(1., (std::max)(minimum_weight, x));
     sum += x;
   }
   for(double& x : w)
@@ -383,7 +395,7 @@ void put_images(const Copied<SourceMesh>& source,
 /// `options.genus` and `a_to_b`, `b_to_a` with the images of their vertices on each other.
 ///
 /// The surface: a plate of \f$(2g + 1) \times 3\f$ unit squares, 0.6 thick, with \f$g\f$ square
-/// holes in a row (`demo_pair_of_genus_minimum_faces()` triangles), smoothed by Loop
+/// holes in a row (\f$36 g + 28\f$ triangles), smoothed by Loop
 /// subdivision into a reference mesh \f$R\f$ of at least 1.15 `options.target_faces` faces. A and
 /// B are two isotropic remeshings of \f$R\f$ (CGAL's `isotropic_remeshing()`, 5 iterations,
 /// target edge lengths for \f$T\f$ and \f$1.15\,T\f$ faces within 10 %, \f$T\f$ =
