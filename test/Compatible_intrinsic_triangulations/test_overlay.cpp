@@ -484,6 +484,94 @@ TEST_CASE("overlay of generated pairs", "[overlay]") {
   }
 }
 
+// The overlay mesh of a built CIT is closed and valid, has the Euler characteristic of A, and
+// its polygons (each in one face of A and one of B) have areas that add up to both surfaces'.
+void check_tiling(const Cit& cit, const Mesh& a, const Mesh& b) {
+  INFO(cit.overlay_message());
+  Mesh overlay;
+  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
+  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
+  auto c_a = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_a").first;
+  auto c_b = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_b").first;
+  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, c_a, c_b) == CIT::OK);
+  REQUIRE(overlay.is_valid());
+  REQUIRE(CGAL::is_closed(overlay));
+  const long euler_a = long(num_vertices(a)) - long(num_edges(a)) + long(num_faces(a));
+  REQUIRE(long(num_vertices(overlay)) - long(num_edges(overlay)) + long(num_faces(overlay)) ==
+          euler_a);
+  std::array<double, 2> sum{{0., 0.}};
+  for(auto f : faces(overlay))
+    for(int s = 0; s < 2; ++s) {
+      std::vector<V3> q;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, overlay), overlay))
+        q.push_back(position(cit, s, s == 0 ? c_a[h] : c_b[h]));
+      V3 acc{{0, 0, 0}};
+      for(std::size_t i = 1; i + 1 < q.size(); ++i) {
+        const V3 c = cross(sub(q[i], q[0]), sub(q[i + 1], q[0]));
+        for(int k = 0; k < 3; ++k)
+          acc[k] += c[k];
+      }
+      sum[s] += 0.5 * norm(acc);
+    }
+  CHECK(std::abs(sum[0] - mesh_area(a)) <= 1e-9 * mesh_area(a));
+  CHECK(std::abs(sum[1] - mesh_area(b)) <= 1e-9 * mesh_area(b));
+}
+
+// Every third image that lies near one edge of its face (smallest weight below 0.05, the other
+// two above) is moved to `distance` (a barycentric weight) from that edge: a vertex within
+// rounding of an input edge, whose traces can cross the edge within rounding of the vertex.
+void move_images_near_edges(Mesh& m,
+                            Mesh::Property_map<Mesh::Vertex_index, Loc> images,
+                            double distance) {
+  int i = 0;
+  for(auto v : m.vertices()) {
+    if(i++ % 3 != 0)
+      continue;
+    Loc l = images[v];
+    int k = 0;
+    for(int j = 1; j < 3; ++j)
+      if(l.second[j] < l.second[k])
+        k = j;
+    if(l.second[k] > 0.05 || l.second[(k + 1) % 3] < 0.05 || l.second[(k + 2) % 3] < 0.05)
+      continue;
+    const double rest = 1 - l.second[k];
+    for(int j = 0; j < 3; ++j)
+      l.second[j] = j == k ? distance : l.second[j] * (1 - distance) / rest;
+    images[v] = l;
+  }
+}
+
+TEST_CASE("overlay of images within rounding of input edges", "[overlay]") {
+  // The traces from such a vertex cross the input edge at once, so that a crossing lies within
+  // rounding of a corner of the intrinsic face: the corner opposite the crossing's side pairs
+  // with it, pieces of no length join the edge images, regions between two segments joining the
+  // same two points are no polygons. Before, every one of these pairs failed ("an overlay
+  // polygon has fewer than three corners", "lies in two input faces", "the image of an input
+  // edge is not connected").
+  for(int genus = 0; genus < 2; ++genus)
+    for(double distance : {1e-9, 1e-11}) {
+      Pair p;
+      make_generated_pair(p, 4000, genus);
+      move_images_near_edges(p.a, p.a_img, distance);
+      move_images_near_edges(p.b, p.b_img, distance);
+      INFO("genus " << genus << ", distance " << distance);
+      // without snapping: the overlay itself copes; with the default snapping, the images
+      // are on the edges
+      CIT::Initialization_options exact;
+      exact.zero_weight = 0;
+      for(const CIT::Initialization_options& io : {exact, CIT::Initialization_options()}) {
+        Cit cit(p.a, p.b);
+        REQUIRE(cit.initialize(p.a_img, p.b_img, io) == CIT::OK);
+        check_tiling(cit, p.a, p.b);
+      }
+      // snapped, every check (the unsnapped vertices a rounding away from an edge make slivers
+      // whose own corners do not determine their affine maps to 1e-9)
+      Cit snapped(p.a, p.b);
+      REQUIRE(snapped.initialize(p.a_img, p.b_img) == CIT::OK);
+      check_overlay(snapped, p.a, p.b, "images near edges, snapped");
+    }
+}
+
 TEST_CASE("texture transfer keeps seams", "[overlay]") {
   CIT::Demo_pair_options o;
   o.target_faces = 1500;

@@ -43,8 +43,12 @@ struct Initialization_options
   double snap_threshold = 0.005;
   /// barycentric weights of the images below this value are set to zero, so that an image
   /// within rounding of an input edge or vertex lies exactly on it (the traces of the edges
-  /// around such a vertex could otherwise disagree on which side of the input edge it is)
-  double zero_weight = 1e-12;
+  /// around such a vertex could otherwise disagree on which side of the input edge it is).
+  /// 1e-12 until 2026-12-24: images \f$10^{-11}\f$ to \f$10^{-9}\f$ of their face's size from
+  /// an input edge still gave traces that cross that edge within rounding of the vertex, and
+  /// overlays that could not be assembled; \f$10^{-8}\f$ moves an image by at most that part of
+  /// its face
+  double zero_weight = 1e-8;
   /// relative area margin of every flip (see `Signpost_tolerances`)
   double flip_min_relative_area = 1e-6;
   /// the merge patterns of the repair stage treat a patch corner as reflex when its angle is at

@@ -150,6 +150,9 @@ struct Overlay_data
   std::vector<std::array<int, 2>> polygon_input_face;
   /// per polygon: its face of A's intrinsic mesh
   std::vector<int> polygon_intrinsic_face;
+  /// regions of no area bounded by two segments between the same two overlay vertices (an input
+  /// edge along an intrinsic edge, within rounding): not polygons, their sides glued
+  int skipped_digons = 0;
 
   // ---------------------------------------------------------------- point location
   /// per side and input face of that side: the polygons lying in it (CSR)
@@ -775,20 +778,35 @@ private:
           if(m_items[k].dir != 0)
             x = &m_items[k];
         // the corner next to the event in the direction the edge goes into the face, or the
-        // nearest corner if rounding put all corners on the other side
+        // nearest corner if rounding put all corners on the other side. A straight input edge
+        // through a corner cannot cross a side at that corner anywhere but at the corner itself,
+        // so the corner opposite the event's side comes first: an event within rounding of a
+        // corner of its own side (a vertex within rounding of the input edge, whose trace
+        // crosses the edge at once) would otherwise pair with that corner, a chord of no length
+        // that puts the region next to it in the wrong input face.
+        const int x_side = m_border[x->b].f_side;
+        const auto opposite = [&](const Item& c) {
+          const int k = m_border[c.b].corner;
+          return k != x_side && k != (x_side + 1) % 3;
+        };
         const Item* best = nullptr;
         double best_gap = 0;
-        bool best_ahead = false;
+        bool best_ahead = false, best_opposite = false;
         for(std::size_t k = g0; k < g1; ++k) {
           const Item& c = m_items[k];
           if(c.dir != 0)
             continue;
           const double gap = (c.t - x->t) * x->dir;
-          const bool ahead = gap > 0;
-          if(!best || (ahead && !best_ahead) || (ahead == best_ahead && std::abs(gap) < best_gap)) {
+          const bool ahead = gap > 0, opp = opposite(c);
+          const bool better =
+              !best || (opp && !best_opposite) ||
+              (opp == best_opposite &&
+               ((ahead && !best_ahead) || (ahead == best_ahead && std::abs(gap) < best_gap)));
+          if(better) {
             best = &c;
             best_gap = std::abs(gap);
             best_ahead = ahead;
+            best_opposite = opp;
           }
         }
         if(!best)
@@ -866,6 +884,19 @@ private:
 
   bool emit_polygon(int f, int m, std::string& message) {
     Overlay_data& out = *m_out;
+    // A region bounded by two darts joins the same two nodes by two straight segments in the
+    // layout of the face (a chord and a border piece, or chords of both sides): it has no area.
+    // It arises where an input edge runs along an intrinsic edge or through a corner and the
+    // traces put a crossing within rounding of the corner. It is not emitted: its two sides
+    // then bound the polygons on either side, which Euler::add_face glues along the vertex pair.
+    if(m_poly.size() == 2) {
+      const Dart& d0 = m_darts[m_poly[0]];
+      const Dart& d1 = m_darts[m_poly[1]];
+      if(d0.from == d1.to && d0.to == d1.from) {
+        ++m_out->skipped_digons;
+        return true;
+      }
+    }
     if(m_poly.size() < 3)
       return fail(message, "an overlay polygon has fewer than three corners");
     std::array<int, 2> face{{null_index, null_index}};
@@ -964,6 +995,21 @@ private:
           continue;
         bool first = true;
         for(; k < pieces.size() && pieces[k].E == E; ++k) {
+          // Pieces with equal parameters (an input edge through a corner of an intrinsic face
+          // within rounding gives pieces of no length there) sort in any order: the piece that
+          // continues the image (the first: that starts at the edge's source) is taken.
+          const auto continues = [&](const Piece& pc) {
+            if(!first)
+              return img.back() == cv[pc.begin];
+            const Surface_point& s = out.location[cv[pc.begin]][P];
+            return s.is_vertex() && s.element == I.source(2 * E);
+          };
+          if(!continues(pieces[k]))
+            for(std::size_t j = k + 1; j < pieces.size() && pieces[j].E == E; ++j)
+              if(continues(pieces[j])) {
+                std::swap(pieces[k], pieces[j]);
+                break;
+              }
           const Piece& pc = pieces[k];
           if(!first && img.back() != cv[pc.begin])
             return fail(message, "the image of an input edge is not connected");
