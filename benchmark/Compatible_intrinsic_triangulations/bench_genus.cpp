@@ -9,6 +9,7 @@
 //  "optimize_seconds", "threads"}, ...]}.
 //
 // Usage: bench_genus [--genera 2,3,5] [--sizes 10000,50000] [--steps N] [--threads T]
+//   (and the common --data-dir and --repetitions, unused here)
 //   --genera: the genera (default 2, 3, 5)
 //   --sizes: faces of A (B gets about 15 % more; default 10000 and 50000)
 //   --steps: accepted steps per case (default 0: until converged)
@@ -24,15 +25,6 @@
 using namespace cit_bench;
 
 namespace {
-
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> v;
-  std::stringstream ss(s);
-  std::string tok;
-  while(std::getline(ss, tok, ','))
-    v.push_back(std::atoi(tok.c_str()));
-  return v;
-}
 
 std::string run(int genus, int faces, int steps, int threads) {
   const std::string name = "genus" + std::to_string(genus) + "_" + std::to_string(faces);
@@ -102,24 +94,27 @@ std::string run(int genus, int faces, int steps, int threads) {
 } // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> genera{2, 3, 5}, sizes{10000, 50000};
-  int steps = 0, threads = 1;
-  for(int i = 1; i < argc; ++i) {
+  // --genera and --steps are this benchmark's own options; --sizes and --threads are the
+  // common ones (bench_common.h)
+  std::vector<int> genera{2, 3, 5};
+  int steps = 0;
+  std::vector<char*> args;
+  for(int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
-    if(arg == "--genera" && i + 1 < argc)
-      genera = parse_list(argv[++i]);
-    else if(arg == "--sizes" && i + 1 < argc)
-      sizes = parse_list(argv[++i]);
-    else if(arg == "--steps" && i + 1 < argc)
+    if(arg == "--genera" && i + 1 < argc) {
+      genera.clear();
+      std::stringstream ss(argv[++i]);
+      std::string tok;
+      while(std::getline(ss, tok, ','))
+        genera.push_back(std::atoi(tok.c_str()));
+    } else if(arg == "--steps" && i + 1 < argc)
       steps = std::max(0, std::atoi(argv[++i]));
-    else if(arg == "--threads" && i + 1 < argc)
-      threads = std::max(1, std::atoi(argv[++i]));
-    else {
-      std::cerr << "usage: bench_genus [--genera 2,3,5] [--sizes 10000,50000] [--steps N] "
-                   "[--threads T]\n";
-      return arg == "--help" ? EXIT_SUCCESS : EXIT_FAILURE;
-    }
+    else
+      args.push_back(argv[i]);
   }
+  const Options o = parse_options(int(args.size()), args.data(), "bench_genus", {10000, 50000});
+  const std::vector<int>& sizes = o.sizes;
+  const int threads = o.threads;
   std::vector<std::string> results;
   for(int faces : sizes)
     for(int genus : genera) {

@@ -8,14 +8,14 @@
 // increases over 10 optimizer steps; anchors stay exact with fix_anchors; the images survive a
 // write/read round trip and build the same CIT again.
 
+#include "test_pairs.h"
+
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pair_of_genus.h>
-#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -102,48 +102,11 @@ std::size_t check_images(const Mesh& from, const Mesh& to, Image_map images, Ima
   return vertex_images;
 }
 
-// The 3D point of a location.
-K::Point_3 point_of(const Mesh& m, const Location& loc) {
-  const Mesh::Halfedge_index h = m.halfedge(loc.first);
-  const std::array<K::Point_3, 3> c{m.point(m.source(h)), m.point(m.target(h)),
-                                    m.point(m.target(m.next(h)))};
-  double x = 0, y = 0, z = 0;
-  for(int k = 0; k < 3; ++k) {
-    x += loc.second[k] * c[k].x();
-    y += loc.second[k] * c[k].y();
-    z += loc.second[k] * c[k].z();
-  }
-  return K::Point_3(x, y, z);
-}
-
-// The overlay mesh is closed and valid, of Euler characteristic 2 - 2g, and its polygons (each
-// inside one face of A and one face of B) tile both surfaces.
+// The overlay mesh tiles both surfaces (test_pairs.h) and has Euler characteristic 2 - 2g.
 void check_overlay(const Cit& cit, const Genus_pair& p, int genus) {
   Mesh overlay;
-  auto on_a = overlay.add_property_map<V, Location>("v:on_a").first;
-  auto on_b = overlay.add_property_map<V, Location>("v:on_b").first;
-  auto corner_a = overlay.add_property_map<Mesh::Halfedge_index, Location>("h:on_a").first;
-  auto corner_b = overlay.add_property_map<Mesh::Halfedge_index, Location>("h:on_b").first;
-  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b) == CIT::OK);
-  REQUIRE(overlay.is_valid());
-  REQUIRE(CGAL::is_closed(overlay));
+  cit_test::check_overlay_tiling(cit, p.a, p.b, overlay);
   CHECK(euler_characteristic(overlay) == 2 - 2 * genus);
-  std::array<double, 2> sum{0., 0.};
-  for(F f : overlay.faces())
-    for(int s = 0; s < 2; ++s) {
-      const Mesh& m = s == 0 ? p.a : p.b;
-      std::vector<K::Point_3> q;
-      for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(overlay.halfedge(f), overlay))
-        q.push_back(point_of(m, s == 0 ? corner_a[h] : corner_b[h]));
-      K::Vector_3 twice(0, 0, 0);
-      for(std::size_t i = 1; i + 1 < q.size(); ++i)
-        twice = twice + CGAL::cross_product(q[i] - q[0], q[i + 1] - q[0]);
-      sum[s] += 0.5 * std::sqrt(twice.squared_length());
-    }
-  const double area_a = CGAL::Polygon_mesh_processing::area(p.a);
-  const double area_b = CGAL::Polygon_mesh_processing::area(p.b);
-  CHECK(std::abs(sum[0] - area_a) <= 1e-9 * area_a);
-  CHECK(std::abs(sum[1] - area_b) <= 1e-9 * area_b);
 }
 
 void check_pair(int genus, std::size_t faces) {
@@ -243,13 +206,15 @@ void check_pair(int genus, std::size_t faces) {
   };
   double worst = 0.;
   for(V v : p.a.vertices())
-    worst = std::max(
-        worst, std::sqrt(CGAL::squared_distance(point_of(p.b, ra[v]), point_of(p.b, p.a_to_b[v]))) /
-                   diagonal(p.b));
+    worst =
+        std::max(worst, std::sqrt(CGAL::squared_distance(cit_test::point_of(p.b, ra[v]),
+                                                         cit_test::point_of(p.b, p.a_to_b[v]))) /
+                            diagonal(p.b));
   for(V v : p.b.vertices())
-    worst = std::max(
-        worst, std::sqrt(CGAL::squared_distance(point_of(p.a, rb[v]), point_of(p.a, p.b_to_a[v]))) /
-                   diagonal(p.a));
+    worst =
+        std::max(worst, std::sqrt(CGAL::squared_distance(cit_test::point_of(p.a, rb[v]),
+                                                         cit_test::point_of(p.a, p.b_to_a[v]))) /
+                            diagonal(p.a));
   CHECK(worst < 1e-14);
   Cit again(p.a, p.b);
   REQUIRE(again.initialize(ra, rb, io) == CIT::OK);

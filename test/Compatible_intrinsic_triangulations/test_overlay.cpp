@@ -129,16 +129,9 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
 
   // ---- the overlay mesh: closed, same Euler characteristic as the inputs
   Mesh overlay;
-  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
-  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
-  auto c_a = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_a").first;
-  auto c_b = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_b").first;
-  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, c_a, c_b) == CIT::OK);
-  REQUIRE(overlay.is_valid());
-  REQUIRE(CGAL::is_closed(overlay));
-  const long euler_a = long(num_vertices(a)) - long(num_edges(a)) + long(num_faces(a));
-  REQUIRE(long(num_vertices(overlay)) - long(num_edges(overlay)) + long(num_faces(overlay)) ==
-          euler_a);
+  const Overlay_locations locations = check_overlay_tiling(cit, a, b, overlay);
+  const auto &on_a = locations.on_a, &on_b = locations.on_b;
+  const auto &c_a = locations.corner_a, &c_b = locations.corner_b;
   REQUIRE(int(num_faces(overlay)) == d.number_of_polygons());
   // vertex and corner locations describe the same points
   for(auto h : halfedges(overlay)) {
@@ -484,39 +477,6 @@ TEST_CASE("overlay of generated pairs", "[overlay]") {
   }
 }
 
-// The overlay mesh of a built CIT is closed and valid, has the Euler characteristic of A, and
-// its polygons (each in one face of A and one of B) have areas that add up to both surfaces'.
-void check_tiling(const Cit& cit, const Mesh& a, const Mesh& b) {
-  INFO(cit.overlay_message());
-  Mesh overlay;
-  auto on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
-  auto on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
-  auto c_a = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_a").first;
-  auto c_b = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_b").first;
-  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, c_a, c_b) == CIT::OK);
-  REQUIRE(overlay.is_valid());
-  REQUIRE(CGAL::is_closed(overlay));
-  const long euler_a = long(num_vertices(a)) - long(num_edges(a)) + long(num_faces(a));
-  REQUIRE(long(num_vertices(overlay)) - long(num_edges(overlay)) + long(num_faces(overlay)) ==
-          euler_a);
-  std::array<double, 2> sum{{0., 0.}};
-  for(auto f : faces(overlay))
-    for(int s = 0; s < 2; ++s) {
-      std::vector<V3> q;
-      for(auto h : CGAL::halfedges_around_face(halfedge(f, overlay), overlay))
-        q.push_back(position(cit, s, s == 0 ? c_a[h] : c_b[h]));
-      V3 acc{{0, 0, 0}};
-      for(std::size_t i = 1; i + 1 < q.size(); ++i) {
-        const V3 c = cross(sub(q[i], q[0]), sub(q[i + 1], q[0]));
-        for(int k = 0; k < 3; ++k)
-          acc[k] += c[k];
-      }
-      sum[s] += 0.5 * norm(acc);
-    }
-  CHECK(std::abs(sum[0] - mesh_area(a)) <= 1e-9 * mesh_area(a));
-  CHECK(std::abs(sum[1] - mesh_area(b)) <= 1e-9 * mesh_area(b));
-}
-
 // Every third image that lies near one edge of its face (smallest weight below 0.05, the other
 // two above) is moved to `distance` (a barycentric weight) from that edge: a vertex within
 // rounding of an input edge, whose traces can cross the edge within rounding of the vertex.
@@ -562,7 +522,8 @@ TEST_CASE("overlay of images within rounding of input edges", "[overlay]") {
       for(const CIT::Initialization_options& io : {exact, CIT::Initialization_options()}) {
         Cit cit(p.a, p.b);
         REQUIRE(cit.initialize(p.a_img, p.b_img, io) == CIT::OK);
-        check_tiling(cit, p.a, p.b);
+        Mesh overlay;
+        check_overlay_tiling(cit, p.a, p.b, overlay);
       }
       // snapped, every check (the unsnapped vertices a rounding away from an edge make slivers
       // whose own corners do not determine their affine maps to 1e-9)

@@ -9,6 +9,11 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 
 namespace cit_test {
 
@@ -45,6 +50,65 @@ inline bool load_vase(Pair& p) {
   REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok);
   REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok);
   return true;
+}
+
+/// the 3D point of a location on `m`
+inline K::Point_3 point_of(const Mesh& m, const Loc& loc) {
+  const auto h = m.halfedge(loc.first);
+  const std::array<K::Point_3, 3> c{m.point(m.source(h)), m.point(m.target(h)),
+                                    m.point(m.target(m.next(h)))};
+  double x = 0, y = 0, z = 0;
+  for(int k = 0; k < 3; ++k) {
+    x += loc.second[k] * c[k].x();
+    y += loc.second[k] * c[k].y();
+    z += loc.second[k] * c[k].z();
+  }
+  return K::Point_3(x, y, z);
+}
+
+/// the locations on A and on B of the vertices and corners of an overlay mesh
+struct Overlay_locations
+{
+  Mesh::Property_map<Mesh::Vertex_index, Loc> on_a, on_b;
+  Mesh::Property_map<Mesh::Halfedge_index, Loc> corner_a, corner_b;
+};
+
+/// extracts the overlay mesh of the built `cit` into the empty `overlay` and checks that it tiles
+/// both surfaces: closed and valid, with the Euler characteristic of A, and its polygons (each in
+/// one face of A and one of B, their corners located there) have areas adding up to the areas of
+/// A and of B within 1e-9
+inline Overlay_locations
+check_overlay_tiling(const Cit& cit, const Mesh& a, const Mesh& b, Mesh& overlay) {
+  INFO(cit.overlay_message());
+  Overlay_locations l;
+  l.on_a = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_a").first;
+  l.on_b = overlay.add_property_map<Mesh::Vertex_index, Loc>("v:on_b").first;
+  l.corner_a = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_a").first;
+  l.corner_b = overlay.add_property_map<Mesh::Halfedge_index, Loc>("h:on_b").first;
+  REQUIRE(CIT::extract_overlay_mesh(cit, overlay, l.on_a, l.on_b, l.corner_a, l.corner_b) ==
+          CIT::OK);
+  REQUIRE(overlay.is_valid());
+  REQUIRE(CGAL::is_closed(overlay));
+  const auto euler = [](const Mesh& m) {
+    return long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m));
+  };
+  REQUIRE(euler(overlay) == euler(a));
+  std::array<double, 2> sum{{0., 0.}};
+  for(auto f : faces(overlay))
+    for(int s = 0; s < 2; ++s) {
+      std::vector<K::Point_3> q;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, overlay), overlay))
+        q.push_back(point_of(s == 0 ? a : b, s == 0 ? l.corner_a[h] : l.corner_b[h]));
+      K::Vector_3 twice(0, 0, 0);
+      for(std::size_t i = 1; i + 1 < q.size(); ++i)
+        twice = twice + CGAL::cross_product(q[i] - q[0], q[i + 1] - q[0]);
+      sum[s] += 0.5 * std::sqrt(twice.squared_length());
+    }
+  const double area_a = CGAL::Polygon_mesh_processing::area(a);
+  const double area_b = CGAL::Polygon_mesh_processing::area(b);
+  CHECK(std::abs(sum[0] - area_a) <= 1e-9 * area_a);
+  CHECK(std::abs(sum[1] - area_b) <= 1e-9 * area_b);
+  return l;
 }
 
 } // namespace cit_test

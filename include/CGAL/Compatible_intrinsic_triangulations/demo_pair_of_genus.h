@@ -10,6 +10,8 @@
 /// the images of their vertices on each other. For demos, tests and benchmarks of surfaces with
 /// several handles that need no data files.
 
+#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -321,69 +323,35 @@ inline std::vector<V> spread_vertices(const Mesh& a, std::size_t count) {
   return chosen;
 }
 
-// Copies the mesh into the user's mesh; returns the descriptors of the user's vertices and
-// faces by index of `m`, and per face the position in `m`'s corner order of each corner of the
-// user's face.
-template <class TriangleMesh>
-struct Copied
-{
-  using GT = boost::graph_traits<TriangleMesh>;
-  std::vector<typename GT::vertex_descriptor> vertices;
-  std::vector<typename GT::face_descriptor> faces;
-  std::vector<std::array<int, 3>> corner_position;
-};
-
-template <class TriangleMesh>
-Copied<TriangleMesh> copy_into(const Mesh& m, TriangleMesh& mesh) {
-  using GT = boost::graph_traits<TriangleMesh>;
-  using vertex_descriptor = typename GT::vertex_descriptor;
-  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type;
-  using Point = typename boost::property_traits<VPM>::value_type;
-  Copied<TriangleMesh> copied;
-  VPM vpm = get(CGAL::vertex_point, mesh);
-  for(V v : m.vertices()) {
-    const vertex_descriptor u = add_vertex(mesh);
-    const K::Point_3& p = m.point(v);
-    put(vpm, u, Point(p.x(), p.y(), p.z()));
-    copied.vertices.push_back(u);
-  }
+// The mesh's points and faces (corners in Face_location order) as a soup for
+// demo_pairs::build(), and its images as locations in the corner order of the faces built.
+inline demo_pairs::Soup soup_of(const Mesh& m) {
+  demo_pairs::Soup soup;
+  for(V v : m.vertices())
+    soup.points.push_back({m.point(v).x(), m.point(v).y(), m.point(v).z()});
   for(F f : m.faces()) {
     const Mesh::Halfedge_index h = m.halfedge(f);
-    const std::array<V, 3> c{m.source(h), m.target(h), m.target(m.next(h))};
-    const std::array<vertex_descriptor, 3> uc{
-        copied.vertices[c[0].idx()], copied.vertices[c[1].idx()], copied.vertices[c[2].idx()]};
-    const auto uf = CGAL::Euler::add_face(uc, mesh);
-    CGAL_assertion(uf != GT::null_face());
-    const auto uh = halfedge(uf, mesh);
-    const std::array<vertex_descriptor, 3> fc{source(uh, mesh), target(uh, mesh),
-                                              target(next(uh, mesh), mesh)};
-    std::array<int, 3> position{0, 1, 2};
-    for(int k = 0; k < 3; ++k)
-      for(int j = 0; j < 3; ++j)
-        if(fc[k] == uc[j])
-          position[k] = j;
-    copied.faces.push_back(uf);
-    copied.corner_position.push_back(position);
+    soup.triangles.push_back({std::size_t(m.source(h).idx()), std::size_t(m.target(h).idx()),
+                              std::size_t(m.target(m.next(h)).idx())});
   }
-  return copied;
+  return soup;
 }
 
-template <class ImageMap, class SourceMesh, class TargetMesh>
-void put_images(const Copied<SourceMesh>& source,
-                const Copied<TargetMesh>& target,
-                const std::vector<Location>& images,
-                ImageMap map) {
-  using Image = typename boost::property_traits<ImageMap>::value_type;
-  using FT = typename Image::second_type::value_type;
+template <class TriangleMesh>
+std::vector<demo_pairs::Located>
+in_built_order(const std::vector<Location>& images,
+               const demo_pairs::Soup& target_soup,
+               const demo_pairs::Built_mesh<TriangleMesh>& target) {
+  std::vector<demo_pairs::Located> located(images.size());
   for(std::size_t i = 0; i < images.size(); ++i) {
     const std::size_t f = images[i].face.idx();
-    const std::array<int, 3>& position = target.corner_position[f];
-    Image image;
-    image.first = target.faces[f];
+    located[i].face = f;
     for(int k = 0; k < 3; ++k)
-      image.second[k] = FT(images[i].weights[position[k]]);
-    put(map, source.vertices[i], image);
+      for(int j = 0; j < 3; ++j)
+        if(target.corners[f][k] == target_soup.triangles[f][j])
+          located[i].weights[k] = images[i].weights[j];
   }
+  return located;
 }
 
 } // namespace demo_pair_of_genus
@@ -477,20 +445,18 @@ make_demo_pair_of_genus(TriangleMesh& a,
   Demo_pair_of_genus_result result;
   result.genus = options.genus;
   double max_distance = 0.;
-  for(D::V v : ma.vertices()) {
-    images_a[v.idx()] = D::locate(mb, tree_b, ma.point(v));
-    max_distance = (std::max)(max_distance, std::sqrt(tree_b.squared_distance(ma.point(v))));
-    result.min_normal_cosine =
-        (std::min)(result.min_normal_cosine,
-                   D::vertex_normal(ma, v) * D::unit_normal(mb, images_a[v.idx()].face));
-  }
-  for(D::V v : mb.vertices()) {
-    images_b[v.idx()] = D::locate(ma, tree_a, mb.point(v));
-    max_distance = (std::max)(max_distance, std::sqrt(tree_a.squared_distance(mb.point(v))));
-    result.min_normal_cosine =
-        (std::min)(result.min_normal_cosine,
-                   D::vertex_normal(mb, v) * D::unit_normal(ma, images_b[v.idx()].face));
-  }
+  const auto locate_all = [&](const D::Mesh& from, const D::Mesh& to, const D::Tree& tree,
+                              std::vector<D::Location>& images) {
+    for(D::V v : from.vertices()) {
+      images[v.idx()] = D::locate(to, tree, from.point(v));
+      max_distance = (std::max)(max_distance, std::sqrt(tree.squared_distance(from.point(v))));
+      result.min_normal_cosine =
+          (std::min)(result.min_normal_cosine,
+                     D::vertex_normal(from, v) * D::unit_normal(to, images[v.idx()].face));
+    }
+  };
+  locate_all(ma, mb, tree_b, images_a);
+  locate_all(mb, ma, tree_a, images_b);
   for(const auto& anchor : anchors) {
     images_a[anchor.first.idx()] = D::at_vertex(mb, anchor.second);
     images_b[anchor.second.idx()] = D::at_vertex(ma, anchor.first);
@@ -502,10 +468,12 @@ make_demo_pair_of_genus(TriangleMesh& a,
   // B deformed, then both copied into the user's meshes
   for(D::V v : mb.vertices())
     mb.point(v) = D::deformed(mb.point(v));
-  const D::Copied<TriangleMesh> copied_a = D::copy_into(ma, a);
-  const D::Copied<TriangleMesh> copied_b = D::copy_into(mb, b);
-  D::put_images(copied_a, copied_b, images_a, a_to_b);
-  D::put_images(copied_b, copied_a, images_b, b_to_a);
+  namespace P = internal::demo_pairs;
+  const P::Soup soup_a = D::soup_of(ma), soup_b = D::soup_of(mb);
+  const P::Built_mesh<TriangleMesh> built_a = P::build(soup_a.points, soup_a.triangles, a);
+  const P::Built_mesh<TriangleMesh> built_b = P::build(soup_b.points, soup_b.triangles, b);
+  P::put_images(built_a, built_b, D::in_built_order(images_a, soup_b, built_b), a_to_b);
+  P::put_images(built_b, built_a, D::in_built_order(images_b, soup_a, built_a), b_to_a);
 
   const auto counts = [](const D::Mesh& m) {
     return std::to_string(m.number_of_vertices()) + " vertices, " +
