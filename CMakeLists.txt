@@ -80,7 +80,9 @@ if(CIT_BUILD_TESTS)
 endif()
 if(CIT_BUILD_EXAMPLES)
   add_subdirectory(examples/Compatible_intrinsic_triangulations)
-  add_subdirectory(tools) # cit_batch runs cit_map
+  # the command-line tools cit_map and cit_batch, built with the examples (the CLI tests in
+  # test/ use the same guard)
+  add_subdirectory(tools)
 endif()
 if(CIT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Compatible_intrinsic_triangulations)

@@ -27,12 +27,12 @@ cit_add_test(test_compatible)
 cit_add_test(test_demo_pairs)
 cit_add_test(test_overlay)
 cit_add_test(test_genus)
-target_include_directories(test_overlay PRIVATE
-                           ${PROJECT_SOURCE_DIR}/examples/Compatible_intrinsic_triangulations)
+# map_distortion.h: the distortion that cit_map draws (tools/cit_map/render/)
+target_include_directories(test_overlay PRIVATE ${PROJECT_SOURCE_DIR}/tools/cit_map/render)
 
-# Command-line tests of cit_map (examples/): exit codes, messages and report.json. The examples
-# directory is added after this one, so the guard is the option, not if(TARGET cit_map);
-# $<TARGET_FILE:cit_map> is resolved at generation time.
+# Command-line tests of cit_map (tools/cit_map): exit codes, messages and report.json. The tools
+# directory is added after this one, with the examples (CIT_BUILD_EXAMPLES), so the guard is the
+# option, not if(TARGET cit_map); $<TARGET_FILE:cit_map> is resolved at generation time.
 if(CIT_BUILD_EXAMPLES)
   foreach(case help demo demo_genus missing_mesh malformed_map bad_meshes cit_failed data_dir out_is_input landmarks
                landmarks_fallback bad_landmarks overlay texture render optimize resume energy_flips

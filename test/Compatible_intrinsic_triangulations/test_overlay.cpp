@@ -3,7 +3,7 @@
 // invariants that do not depend on how they are built.
 #include "test_pairs.h"
 
-#include "map_distortion.h" // examples/: the distortion that cit_map draws
+#include "map_distortion.h" // tools/cit_map/render/: the distortion that cit_map draws
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>

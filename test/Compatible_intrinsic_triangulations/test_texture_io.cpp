@@ -14,7 +14,7 @@
 
 #if __has_include(<stb/stb_image_write.h>) && __has_include(<stb/stb_image.h>)
 #define CIT_TEST_WITH_RENDERER 1
-#include "../../examples/Compatible_intrinsic_triangulations/render_png.h"
+#include "../../tools/cit_map/render/render_png.h"
 #endif
 
 #include <catch2/catch.hpp>

@@ -62,8 +62,7 @@ foreach(reader vertex_images landmarks obj_texture_coordinates checkpoint cit_ma
   target_link_options(fuzz_${reader} PRIVATE ${CIT_FUZZ_INSTRUMENTATION})
 endforeach()
 
-target_include_directories(fuzz_cit_map_options
-                           PRIVATE "${CIT_ROOT}/examples/Compatible_intrinsic_triangulations")
+target_include_directories(fuzz_cit_map_options PRIVATE "${CIT_ROOT}/tools/cit_map")
 
 # The seed generators are ordinary programs (no libFuzzer main), with the same sanitizers.
 foreach(generator make_corpus make_corpus_state)

@@ -1,13 +1,13 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// libFuzzer target of cit_map's command-line parser (examples/.../cit_map_options.h). The input
+// libFuzzer target of cit_map's command-line parser (tools/cit_map/options.h). The input
 // is a command line: its arguments separated by NUL bytes (at most 64 of them). The parser must
 // return an error message or options that hold together, and never crash or hang.
 
 #include "fuzz_common.h"
 
-#include "cit_map_options.h"
+#include "options.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -14,7 +14,7 @@
 #include "map_pictures.h"
 #include "render_png.h"
 #endif
-#include "cit_map_options.h"
+#include "options.h"
 #include "map_distortion.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>

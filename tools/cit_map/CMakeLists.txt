@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# cit_map, the command-line program of the package.
+add_executable(cit_map cit_map.cpp)
+target_link_libraries(cit_map PRIVATE CGAL::Compatible_intrinsic_triangulations CGAL::Data
+                                      nlohmann_json::nlohmann_json cit_project_flags)
+target_include_directories(cit_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
+install(TARGETS cit_map)
+
+# With stb (Debian: libstb-dev) cit_map writes PNG pictures (--render, energy.png) and checker
+# textures; without it those options are refused (CIT_HAVE_STB unset).
+find_path(CIT_STB_INCLUDE_DIR stb/stb_image_write.h)
+if(CIT_STB_INCLUDE_DIR)
+  target_include_directories(cit_map SYSTEM PRIVATE ${CIT_STB_INCLUDE_DIR})
+  target_compile_definitions(cit_map PRIVATE CIT_HAVE_STB)
+else()
+  message(STATUS "CIT: stb/stb_image_write.h not found (install libstb-dev): cit_map without "
+                 "--render, energy.png and checker textures")
+endif()
