@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# cit_map, the command-line program of the package.
-add_executable(cit_map cit_map.cpp)
+# cit_map, the command-line program of the package. Only cit_map.cpp includes the package (and
+# with it CGAL and the optimizer): the stages of a run are headers it includes. The other
+# translation units include neither, so that they compile in parallel with it: the command line
+# (options.cpp, help.cpp, also fuzzed on its own), the stop signals, the output directory, the
+# statistics table of the report, and the renderer (pictures.cpp with the headers of render/,
+# which the stb examples share).
+add_executable(cit_map cit_map.cpp options.cpp help.cpp stop_signals.cpp output_dir.cpp
+                       statistics.cpp pictures.cpp)
 target_link_libraries(cit_map PRIVATE CGAL::Compatible_intrinsic_triangulations CGAL::Data
                                       nlohmann_json::nlohmann_json cit_project_flags)
 target_include_directories(cit_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
