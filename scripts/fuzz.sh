@@ -61,7 +61,7 @@ header_of() {
     echo "$root/include/CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h"
     ;;
   checkpoint) echo "$root/include/CGAL/Compatible_intrinsic_triangulations/internal/optimizer.h" ;;
-  cit_map_options) echo "$root/examples/Compatible_intrinsic_triangulations/cit_map_options.h" ;;
+  cit_map_options) echo "$root/tools/cit_map/options.cpp" ;;
   esac
 }
 

@@ -10,8 +10,8 @@ packages=(
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev # libraries
   catch2 # test framework (2.13)
   libsuitesparse-dev libopenblas0-serial # optional: CHOLMOD factorizations with a serial BLAS
-  libstb-dev # PNG output of the example renderer (stb_image_write.h, stb_image.h)
-  nlohmann-json3-dev parallel # tools/cit_batch (reads the reports), its GNU parallel test
+  libstb-dev # PNG output of the renderer of cit_map and the examples (stb_image_write.h, stb_image.h)
+  nlohmann-json3-dev parallel # tools/: cit_map writes report.json, cit_batch reads it; its GNU parallel test
   doxygen clang-format # documentation and format check
   clang libclang-rt-14-dev llvm-14 # fuzzing (scripts/fuzz.sh): libFuzzer, sanitizers, llvm-cov
 )

@@ -62,6 +62,8 @@ foreach(reader vertex_images landmarks obj_texture_coordinates checkpoint cit_ma
   target_link_options(fuzz_${reader} PRIVATE ${CIT_FUZZ_INSTRUMENTATION})
 endforeach()
 
+# the parser of cit_map (options.cpp, a translation unit without CGAL), compiled with the target
+target_sources(fuzz_cit_map_options PRIVATE "${CIT_ROOT}/tools/cit_map/options.cpp")
 target_include_directories(fuzz_cit_map_options PRIVATE "${CIT_ROOT}/tools/cit_map")
 
 # The seed generators are ordinary programs (no libFuzzer main), with the same sanitizers.

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// libFuzzer target of cit_map's command-line parser (tools/cit_map/options.h). The input
-// is a command line: its arguments separated by NUL bytes (at most 64 of them). The parser must
-// return an error message or options that hold together, and never crash or hang.
+// libFuzzer target of cit_map's command-line parser (tools/cit_map/options.cpp). The input is a
+// command line: its arguments separated by NUL bytes (at most 64 of them). The parser must return
+// an error message or options that hold together, and never crash or hang.
 
 #include "fuzz_common.h"
 
@@ -16,7 +16,7 @@
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using cit_map_options::Options;
+  using cit_map::Options;
   std::vector<std::string> args(1, "cit_map");
   std::string current;
   for(std::size_t i = 0; i < size && args.size() < 64; ++i) {
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     argv.push_back(&a[0]);
   argv.push_back(nullptr);
   Options o;
-  const std::string error = cit_map_options::parse_arguments(int(args.size()), argv.data(), o);
+  const std::string error = cit_map::parse_arguments(int(args.size()), argv.data(), o);
   if(error.empty() && !o.help) {
     // what the program relies on after a successful parse
     if(o.mode == Options::FILES) {
