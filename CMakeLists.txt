@@ -70,6 +70,12 @@ else()
   target_compile_options(cit_project_flags INTERFACE -Wall -Wextra)
 endif()
 
+# Support code of the tests, benchmarks, examples and cit_map (support/README.md): demo pairs,
+# mesh generators and UV atlases. Not part of the package: neither documented nor installed.
+add_library(cit_support INTERFACE)
+target_include_directories(cit_support INTERFACE ${PROJECT_SOURCE_DIR}/support)
+target_link_libraries(cit_support INTERFACE CGAL_CIT)
+
 # Where the tests find the shared data set (../shared/data from the project root).
 set(CIT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Directory holding the shared vase/ and shrec/ data sets")

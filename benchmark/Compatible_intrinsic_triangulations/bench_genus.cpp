@@ -17,8 +17,9 @@
 
 #include "bench_common.h"
 
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pair_of_genus.h>
 #include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
+#include <cit_support/demo_pair_of_genus.h>
 
 #include <iomanip>
 
@@ -76,7 +77,7 @@ std::string run(int genus, int faces, int steps, int threads) {
     return true;
   };
   const double E0 = cit.energy();
-  const CIT::Optimization_report rep = cit.optimize(s);
+  const CIT::Optimization_report rep = CIT::optimize(cit, s);
   os << ", \"overlay_seconds\": " << overlay_seconds
      << ", \"overlay_ok\": " << (overlaid == CIT::OK ? "true" : "false")
      << ", \"overlay_euler_characteristic\": "

@@ -20,7 +20,8 @@
 
 #include <iomanip>
 
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
+#include <cit_support/demo_pairs.h>
 
 using namespace cit_bench;
 
@@ -64,7 +65,7 @@ void run(
     return true;
   };
   const double E0 = cit.energy();
-  const CIT::Optimization_report rep = cit.optimize(s);
+  const CIT::Optimization_report rep = CIT::optimize(cit, s);
   std::ostringstream os;
   os.precision(10);
   os << "{\"case\": \"" << name << "\", \"faces_a\": " << num_faces(a)

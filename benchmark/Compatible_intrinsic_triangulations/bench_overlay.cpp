@@ -10,8 +10,8 @@
 
 #include "bench_common.h"
 
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <cit_support/demo_pairs.h>
 
 #include <random>
 

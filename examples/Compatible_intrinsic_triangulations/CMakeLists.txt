@@ -2,7 +2,7 @@
 function(cit_add_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Compatible_intrinsic_triangulations CGAL::Data
-                                        cit_project_flags)
+                                        cit_support cit_project_flags)
 endfunction()
 
 cit_add_example(signpost_delaunay)

@@ -18,8 +18,9 @@
 #include <CGAL/Compatible_intrinsic_triangulations/IO/landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
 #include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <cit_support/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
       std::cout << "  step " << s.step << ": energy " << s.energy << '\n';
       return true; // false would stop the optimization
     };
-    const CIT::Optimization_report report = cit.optimize(settings);
+    const CIT::Optimization_report report = CIT::optimize(cit, settings);
     std::cout << report.message << '\n';
     auto optimized_ab = a.add_property_map<V, Face_location>("v:optimized").first;
     auto optimized_ba = b.add_property_map<V, Face_location>("v:optimized").first;

@@ -7,7 +7,7 @@
 // Without a mesh file, a generated mesh full of sliver triangles is used.
 
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_intrinsic_triangulation_3.h>
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
+#include <cit_support/generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -13,8 +13,8 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <cit_support/demo_pairs.h>
+#include <cit_support/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -14,8 +14,8 @@
 #include "render_png.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <cit_support/generators.h>
+#include <cit_support/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

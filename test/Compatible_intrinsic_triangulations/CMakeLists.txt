@@ -9,7 +9,7 @@ target_link_libraries(cit_catch_main PUBLIC Catch2::Catch2)
 function(cit_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE cit_catch_main CGAL::Compatible_intrinsic_triangulations
-                                        cit_project_flags)
+                                        cit_support cit_project_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CIT_SHARED_DATA_DIR="${CIT_SHARED_DATA_DIR}"

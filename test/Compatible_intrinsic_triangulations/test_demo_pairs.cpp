@@ -9,7 +9,7 @@
 // write/read round trip through IO/vertex_images.h.
 
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <cit_support/demo_pairs.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -43,7 +43,7 @@ using Image_map = Mesh::Property_map<V, Location>;
 using Vec3 = std::array<double, 3>;
 using Vec2 = std::array<double, 2>;
 
-constexpr double pi = 3.14159265358979323846;
+constexpr double pi = CGAL_PI;
 
 // A demo pair with its image maps, created on the empty meshes before the call.
 template <std::size_t Dim>

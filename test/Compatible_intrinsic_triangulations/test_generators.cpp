@@ -5,7 +5,7 @@
 // with the documented face count and Euler characteristic, outward oriented and free of
 // degenerate faces; parameters (uv, directions) reproduce the vertex positions.
 
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
+#include <cit_support/generators.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -29,7 +29,7 @@ using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+constexpr double pi = CGAL_PI;
 
 template <typename Mesh>
 std::array<double, 3> position(const Mesh& m, typename Mesh::Vertex_index v) {

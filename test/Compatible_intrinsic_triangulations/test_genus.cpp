@@ -12,7 +12,8 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pair_of_genus.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
+#include <cit_support/demo_pair_of_genus.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -151,7 +152,7 @@ void check_pair(int genus, std::size_t faces) {
     energies.push_back(r.energy);
     return true;
   };
-  cit.optimize(s);
+  CIT::optimize(cit, s);
   REQUIRE(energies.size() >= 2);
   for(std::size_t i = 1; i < energies.size(); ++i)
     CHECK(energies[i] <= energies[i - 1]);

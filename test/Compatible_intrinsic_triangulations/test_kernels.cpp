@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The only translation unit that instantiates the package with the exact-constructions kernel.
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_intrinsic_triangulation_3.h>
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
+#include <cit_support/generators.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -4,11 +4,12 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/map_derivatives.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/shifted_solve.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_blocks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/sparse_cholesky.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
+#include <cit_support/demo_pairs.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -249,7 +250,7 @@ run_optimizer(Cit& cit, const CIT::Optimization_settings& s, const Pair& p) {
     energies.push_back(r.energy);
     return true;
   };
-  const CIT::Optimization_report report = cit.optimize(settings);
+  const CIT::Optimization_report report = CIT::optimize(cit, settings);
   INFO(report.message);
   REQUIRE(cit.is_compatible());
   REQUIRE(report.rows.size() == std::size_t(report.steps) + 1);
@@ -817,7 +818,7 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     REQUIRE(whole.initialize(p.a_img, p.b_img, io) == CIT::OK);
     CIT::Optimization_settings s;
     s.max_steps = 10;
-    const CIT::Optimization_report r_whole = whole.optimize(s);
+    const CIT::Optimization_report r_whole = CIT::optimize(whole, s);
     INFO("anchored " << anchored << ": " << r_whole.message);
     REQUIRE(r_whole.rows.size() == 11);
     // 5 steps with a checkpoint, then a fresh object resumes from it (the temporal-smoothing
@@ -827,12 +828,12 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     CIT::Optimization_settings s1 = s;
     s1.max_steps = 5;
     s1.checkpoint_file = file;
-    const CIT::Optimization_report r_first = first.optimize(s1);
+    const CIT::Optimization_report r_first = CIT::optimize(first, s1);
     REQUIRE(r_first.status != CIT::Optimization_report::CHECKPOINT_FAILED);
     Cit second(p.a, p.b); // not initialized: the checkpoint rebuilds the CIT
     CIT::Optimization_settings s2 = s;
     s2.resume_file = file;
-    const CIT::Optimization_report r_second = second.optimize(s2);
+    const CIT::Optimization_report r_second = CIT::optimize(second, s2);
     INFO(r_second.message);
     REQUIRE(r_second.status != CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r_second.rows.size() == r_whole.rows.size());
@@ -857,7 +858,7 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
       os << "cit-optimizer-checkpoint 1\nvertices 1 2\n";
     }
     Cit third(p.a, p.b);
-    const CIT::Optimization_report r_bad = third.optimize(s2);
+    const CIT::Optimization_report r_bad = CIT::optimize(third, s2);
     REQUIRE(r_bad.status == CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r_bad.message.find(file) != std::string::npos);
     std::remove(file.c_str());
@@ -875,7 +876,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
   CIT::Optimization_settings s;
   s.max_steps = 3;
   s.checkpoint_file = file;
-  REQUIRE(first.optimize(s).status == CIT::Optimization_report::MAX_STEPS);
+  REQUIRE(CIT::optimize(first, s).status == CIT::Optimization_report::MAX_STEPS);
   std::string saved;
   {
     std::ifstream is(file, std::ios::binary);
@@ -895,14 +896,14 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
   {
     Cit c(p.a, p.b);
     REQUIRE(c.initialize(p.a_img, p.b_img) == CIT::OK);
-    const CIT::Optimization_report r = c.optimize(resume);
+    const CIT::Optimization_report r = CIT::optimize(c, resume);
     INFO(r.message);
     REQUIRE(r.status == CIT::Optimization_report::MAX_STEPS);
     REQUIRE(r.steps == 4);
   }
   Cit c(p.a, p.b);
   auto refused = [&](const std::string& why) {
-    const CIT::Optimization_report r = c.optimize(resume);
+    const CIT::Optimization_report r = CIT::optimize(c, resume);
     INFO(why << ": " << r.message);
     REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r.message.find(file) != std::string::npos);
@@ -941,7 +942,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     other.history_size = 3;
     Cit d(p.a, p.b);
     REQUIRE(d.initialize(p.a_img, p.b_img) == CIT::OK);
-    const CIT::Optimization_report r = d.optimize(other);
+    const CIT::Optimization_report r = CIT::optimize(d, other);
     INFO(r.message);
     REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r.message.find("armijo, history_size") != std::string::npos);
@@ -953,7 +954,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     other.checkpoint_interval = 5;
     Cit d(p.a, p.b);
     REQUIRE(d.initialize(p.a_img, p.b_img) == CIT::OK);
-    REQUIRE(d.optimize(other).status == CIT::Optimization_report::MAX_STEPS);
+    REQUIRE(CIT::optimize(d, other).status == CIT::Optimization_report::MAX_STEPS);
   }
   // other construction options of the CIT
   {
@@ -961,7 +962,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     io.snap_threshold = 0.001;
     Cit d(p.a, p.b);
     REQUIRE(d.initialize(p.a_img, p.b_img, io) == CIT::OK);
-    const CIT::Optimization_report r = d.optimize(resume);
+    const CIT::Optimization_report r = CIT::optimize(d, resume);
     INFO(r.message);
     REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r.message.find("construction options differ (snap_threshold)") != std::string::npos);
@@ -974,7 +975,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
         moved[side].push_back(first.built_from(side, i));
     Cit d(p.a, p.b);
     REQUIRE(d.initialize_from_points(moved, CIT::Initialization_options()) == CIT::OK);
-    const CIT::Optimization_report r = d.optimize(resume);
+    const CIT::Optimization_report r = CIT::optimize(d, resume);
     INFO(r.message);
     REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r.message.find("initial vertex images differ") != std::string::npos);
@@ -986,7 +987,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     const K::Point_3 q = a2.point(v);
     a2.point(v) = K::Point_3(q.x() * 1.01, q.y(), q.z());
     Cit d(a2, p.b);
-    const CIT::Optimization_report r = d.optimize(resume);
+    const CIT::Optimization_report r = CIT::optimize(d, resume);
     INFO(r.message);
     REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
     REQUIRE(r.message.find("the meshes differ") != std::string::npos);
@@ -1068,7 +1069,7 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
   SECTION("resume after the switch") {
     Cit whole(p.a, p.b);
     REQUIRE(whole.initialize(p.a_img, p.b_img) == CIT::OK);
-    const CIT::Optimization_report r_whole = whole.optimize(s);
+    const CIT::Optimization_report r_whole = CIT::optimize(whole, s);
     REQUIRE(r_whole.steps == 4);
     const std::string file = "cit_checkpoint_test_flips.txt";
     Cit first(p.a, p.b);
@@ -1076,11 +1077,11 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
     CIT::Optimization_settings s1 = s;
     s1.max_steps = 3;
     s1.checkpoint_file = file;
-    REQUIRE(first.optimize(s1).energy_flips_from_step == 2);
+    REQUIRE(CIT::optimize(first, s1).energy_flips_from_step == 2);
     Cit second(p.a, p.b);
     CIT::Optimization_settings s2 = s;
     s2.resume_file = file;
-    const CIT::Optimization_report r_second = second.optimize(s2);
+    const CIT::Optimization_report r_second = CIT::optimize(second, s2);
     INFO(r_second.message);
     std::remove(file.c_str());
     REQUIRE(r_second.status == CIT::Optimization_report::CONVERGED);

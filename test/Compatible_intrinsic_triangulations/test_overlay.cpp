@@ -7,10 +7,10 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
 #include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
 #include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <cit_support/demo_pairs.h>
+#include <cit_support/uv_atlas.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 

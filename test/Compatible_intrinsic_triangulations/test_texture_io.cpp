@@ -6,8 +6,8 @@
 // test of the example renderer. Fixture files go to a private temporary directory.
 
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <cit_support/generators.h>
+#include <cit_support/uv_atlas.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -4,7 +4,7 @@
 #define CIT_TEST_UTILS_H
 
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_intrinsic_triangulation_3.h>
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
+#include <cit_support/generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

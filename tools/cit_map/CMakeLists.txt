@@ -8,7 +8,7 @@
 add_executable(cit_map cit_map.cpp options.cpp help.cpp stop_signals.cpp output_dir.cpp
                        statistics.cpp pictures.cpp)
 target_link_libraries(cit_map PRIVATE CGAL::Compatible_intrinsic_triangulations CGAL::Data
-                                      nlohmann_json::nlohmann_json cit_project_flags)
+                                      cit_support nlohmann_json::nlohmann_json cit_project_flags)
 target_include_directories(cit_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
 install(TARGETS cit_map)
 

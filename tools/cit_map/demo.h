@@ -10,8 +10,8 @@
 #include "types.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pair_of_genus.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <cit_support/demo_pair_of_genus.h>
+#include <cit_support/demo_pairs.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 

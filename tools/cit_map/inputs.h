@@ -12,7 +12,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <cit_support/uv_atlas.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// cit_map run: the optimization of the map (paper Sec. 6, cit.optimize()): its settings from the
-// options (steps, checkpoint and resume, threads), energy.csv and the progress lines written
-// after every step, the stop signals, energy.png, and the optimized vertex images.
+// cit_map run: the optimization of the map (paper Sec. 6, CIT::optimize()): its settings from the
+// options (steps, checkpoint and resume, threads), energy.csv and the progress lines written after
+// every step, the stop signals, energy.png, and the optimized vertex images.
 #ifndef CIT_MAP_OPTIMIZE_H
 #define CIT_MAP_OPTIMIZE_H
 
@@ -11,6 +11,8 @@
 #include "report.h"
 #include "stop_signals.h"
 #include "types.h"
+
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
 
 #include <algorithm>
 #include <array>
@@ -145,7 +147,7 @@ inline std::optional<Stop> optimize(Pair_run& run, Cit& cit, std::string& summar
   Progress progress(run, csv);
   CIT::Optimization_settings settings = optimization_settings(run.opt);
   settings.callback = [&progress](const CIT::Optimization_step& row) { return progress(row); };
-  const CIT::Optimization_report r = cit.optimize(settings);
+  const CIT::Optimization_report r = CIT::optimize(cit, settings);
   progress.end();
   const double seconds = seconds_since(t);
   run.timing()["optimize"] = seconds;

@@ -12,6 +12,8 @@
 #include "types.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+#include <CGAL/Compatible_intrinsic_triangulations/Optimization_settings.h>
+#include <CGAL/number_type_config.h>
 
 #include <algorithm>
 #include <iostream>
@@ -160,7 +162,7 @@ inline Cit_description describe_cit(Pair_run& run, const Cit& cit, CIT::Error_co
   c["anchors"] = anchors;
   c["moved_vertices"]["a"] = cit.number_of_moved_vertices(0);
   c["moved_vertices"]["b"] = cit.number_of_moved_vertices(1);
-  const double rad_to_deg = 180.0 / 3.14159265358979323846;
+  const double rad_to_deg = 180.0 / CGAL_PI;
   d.min_angle_deg = cit.minimum_angle() * rad_to_deg;
   c["min_angle_deg"] = d.min_angle_deg;
   const auto t = Clock::now();

@@ -6,7 +6,6 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Initialization_statistics.h>
-#include <CGAL/Compatible_intrinsic_triangulations/Optimization_settings.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/overlay_core.h>
@@ -26,11 +25,6 @@
 
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
-
-namespace internal {
-template <class Cit>
-class Optimizer;
-} // namespace internal
 
 /// \ingroup PkgCITRef
 /// holds the options of `Compatible_intrinsic_triangulation_3::initialize()`.
@@ -633,20 +627,6 @@ public:
     return int(std::count(m_core.moved[side].begin(), m_core.moved[side].end(), 1));
   }
 
-  /// \name Optimization
-  /// @{
-
-  /// lowers the symmetric Dirichlet energy of the map by moving the vertex images (paper
-  /// Sec. 6): second-order steps preconditioned by a connection Laplacian, a line search in
-  /// which a step is feasible when a CIT can be built for it, and first-order steps at local
-  /// minima. The CIT is replaced by the optimized one after every accepted step.
-  /// \pre `is_compatible()`, or the report says `NOT_COMPATIBLE`
-  Optimization_report optimize(const Optimization_settings& settings = Optimization_settings()) {
-    internal::Optimizer<Compatible_intrinsic_triangulation_3> optimizer(*this, settings);
-    return optimizer.run();
-  }
-  /// @}
-
   /// \name The map between the two surfaces
   /// The map sends each intrinsic triangle of A linearly onto its partner on B. Its common
   /// refinement with both input meshes (the overlay, paper Sec. 5) is computed on the first
@@ -875,7 +855,5 @@ private:
 
 } // namespace Compatible_intrinsic_triangulations
 } // namespace CGAL
-
-#include <CGAL/Compatible_intrinsic_triangulations/internal/optimizer.h>
 
 #endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_COMPATIBLE_INTRINSIC_TRIANGULATION_3_H

@@ -13,7 +13,7 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
 /// \ingroup PkgCITRef
-/// describes one accepted step of `Compatible_intrinsic_triangulation_3::optimize()` (row 0 of
+/// describes one accepted step of `optimize()` (row 0 of
 /// a report is the initial state).
 struct Optimization_step
 {
@@ -30,7 +30,7 @@ struct Optimization_step
 };
 
 /// \ingroup PkgCITRef
-/// holds the knobs of `Compatible_intrinsic_triangulation_3::optimize()` (paper Sec. 6). The
+/// holds the knobs of `optimize()` (paper Sec. 6). The
 /// defaults are those of the reference implementation except `initial_laplacian_weight`,
 /// `search_every_laplacian_weight` and `final_energy_flip_margin` (the reference has no energy
 /// flips); 1e9, true and -1 give its behaviour.
@@ -115,7 +115,7 @@ struct Optimization_settings
 };
 
 /// \ingroup PkgCITRef
-/// is the outcome of `Compatible_intrinsic_triangulation_3::optimize()`.
+/// is the outcome of `optimize()`.
 struct Optimization_report
 {
   /// why the optimization stopped

@@ -34,7 +34,7 @@ find_library(CIT_MPFR_LIBRARY mpfr REQUIRED)
 # precondition reached from a file is a finding, and _GLIBCXX_ASSERTIONS bounds-checks
 # operator[] where ASan cannot see an overflow inside a vector's capacity.
 add_library(cit_fuzz_flags INTERFACE)
-target_include_directories(cit_fuzz_flags INTERFACE "${CIT_ROOT}/include")
+target_include_directories(cit_fuzz_flags INTERFACE "${CIT_ROOT}/include" "${CIT_ROOT}/support")
 target_include_directories(cit_fuzz_flags SYSTEM INTERFACE "${CIT_EIGEN3_INCLUDE_DIR}")
 target_compile_options(cit_fuzz_flags INTERFACE -O1 -g -fno-omit-frame-pointer -Wall -Wextra
                                                 -D_GLIBCXX_ASSERTIONS)

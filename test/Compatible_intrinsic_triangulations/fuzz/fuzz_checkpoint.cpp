@@ -11,6 +11,7 @@
 #include "fuzz_checkpoint_fixture.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/internal/checksum.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -34,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   CIT::Optimization_settings s = Checkpoint_fixture::settings();
   s.resume_file = file.path();
   s.max_steps = 0; // only the loading: no step after it
-  const CIT::Optimization_report r = cit.optimize(s);
+  const CIT::Optimization_report r = CIT::optimize(cit, s);
   if(r.status == CIT::Optimization_report::RESUME_FAILED) {
     CIT_FUZZ_CHECK(r.message.find(file.path()) != std::string::npos);
   } else {

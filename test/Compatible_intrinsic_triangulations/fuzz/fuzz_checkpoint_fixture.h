@@ -11,7 +11,8 @@
 #include "fuzz_common.h"
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
+#include <cit_support/demo_pairs.h>
 
 #include <memory>
 #include <string>

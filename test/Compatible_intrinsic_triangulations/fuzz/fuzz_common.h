@@ -8,7 +8,7 @@
 #ifndef CIT_FUZZ_COMMON_H
 #define CIT_FUZZ_COMMON_H
 
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
+#include <cit_support/generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

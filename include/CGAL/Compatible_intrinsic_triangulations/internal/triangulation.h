@@ -11,6 +11,8 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/Surface_point.h>
 
+#include <CGAL/number_type_config.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -21,8 +23,8 @@ namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
 constexpr int null_index = -1;
-constexpr double two_pi = 6.283185307179586476925286766559;
-constexpr double pi = 3.1415926535897932384626433832795;
+constexpr double pi = CGAL_PI;
+constexpr double two_pi = 2 * CGAL_PI;
 
 struct Vec2
 {

@@ -1,9 +1,12 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_GENERATORS_H
-#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_GENERATORS_H
+#ifndef CIT_SUPPORT_GENERATORS_H
+#define CIT_SUPPORT_GENERATORS_H
 
+// Support code of the tests, benchmarks, examples and cit_map (support/README.md): not part of
+// the installed package.
+//
 /// \file generators.h
 /// Procedural closed triangle meshes (spheres, ellipsoids, tori, sliver meshes) for tests,
 /// examples and benchmarks.
@@ -16,6 +19,7 @@
 /// map, so any CGAL kernel (EPICK, EPECK, ...) can be used. Note that `CGAL::clear()` on a
 /// `CGAL::Surface_mesh` also removes its user-added property maps.
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -42,11 +46,11 @@ namespace Compatible_intrinsic_triangulations {
 namespace internal {
 namespace generators {
 
+using internal::pi; // CGAL_PI (internal/triangulation.h)
+using internal::two_pi;
+
 using Vec3 = std::array<double, 3>;
 using Triangle = std::array<std::size_t, 3>;
-
-constexpr double pi = 3.14159265358979323846;
-constexpr double two_pi = 2. * pi;
 
 // A triangle soup with double coordinates, the intermediate form of every generator.
 struct Soup
@@ -396,7 +400,6 @@ inline void scale(Soup& soup, double factor) {
 } // namespace internal
 #endif // DOXYGEN_RUNNING
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with a subdivided icosahedron projected on the sphere of radius `radius` centered
 /// at the origin.
 ///
@@ -427,7 +430,6 @@ void make_icosphere(TriangleMesh& mesh,
   G::fill_mesh(soup, mesh);
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with the axis-aligned ellipsoid \f$x^2/a^2 + y^2/b^2 + z^2/c^2 = 1\f$, obtained by
 /// scaling the unit icosphere of `make_icosphere()` by `a`, `b` and `c` along the three axes.
 ///
@@ -463,7 +465,6 @@ void make_ellipsoid(TriangleMesh& mesh,
   G::fill_mesh(soup, mesh);
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with a star-shaped bumpy sphere: the unit icosphere of `make_icosphere()` with
 /// every vertex of unit direction \f$d\f$ moved to \f$r(d)\, d\f$, where \f$r(d) = 1 + \alpha
 /// \sin(\omega d_x) \sin(\omega d_y) \sin(\omega d_z)\f$, \f$\alpha\f$ = `amplitude` and
@@ -503,7 +504,6 @@ void make_bumpy_sphere(TriangleMesh& mesh,
   G::fill_mesh(soup, mesh);
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with a regular \f$(u,v)\f$ grid torus around the \f$z\f$ axis, with `nu` rings
 /// of `nv` vertices and \f$2 \cdot nu \cdot nv\f$ triangles.
 ///
@@ -544,7 +544,6 @@ void make_torus(TriangleMesh& mesh,
   G::fill_mesh(G::torus_soup(major_radius, minor_radius, nu, nv, twist, uv), mesh);
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with a closed genus-0 surface made of skinny triangles, for robustness tests.
 ///
 /// The mesh is a latitude-longitude sphere with `n` longitudinal segments and
@@ -589,7 +588,6 @@ void make_sliver_mesh(TriangleMesh& mesh, std::size_t n, unsigned int seed) {
   G::fill_mesh(soup, mesh);
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with a grid torus of about `target_faces` triangles, calling `make_torus()` with
 /// grid dimensions chosen so that \f$nu / nv \approx R / r\f$ (nearly square cells) and
 /// \f$2 \cdot nu \cdot nv\f$ is as close as possible to `target_faces`.
@@ -640,7 +638,6 @@ void make_torus_with_faces(TriangleMesh& mesh,
   make_torus(mesh, major_radius, minor_radius, best_nu, best_nv, twist, uv);
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `mesh` with a sphere of radius `radius` centered at the origin with about `target_faces`
 /// triangles, well shaped and of bounded vertex degree, for any target size.
 ///
@@ -677,4 +674,4 @@ void make_sphere_with_faces(TriangleMesh& mesh,
 } // namespace Compatible_intrinsic_triangulations
 } // namespace CGAL
 
-#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_GENERATORS_H
+#endif // CIT_SUPPORT_GENERATORS_H

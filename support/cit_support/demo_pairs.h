@@ -1,9 +1,12 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_DEMO_PAIRS_H
-#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_DEMO_PAIRS_H
+#ifndef CIT_SUPPORT_DEMO_PAIRS_H
+#define CIT_SUPPORT_DEMO_PAIRS_H
 
+// Support code of the tests, benchmarks, examples and cit_map (support/README.md): not part of
+// the installed package.
+//
 /// \file demo_pairs.h
 /// Built-in pairs of differently tessellated, non-isometric closed surfaces with exact vertex
 /// images, for demos, tests and benchmarks that need two compatible inputs but no data files.
@@ -19,8 +22,9 @@
 /// `IO::write_vertex_images()`). The two image maps are thus inverse to each other up to the
 /// piecewise-linear approximation of the parameterization.
 
-#include <CGAL/Compatible_intrinsic_triangulations/generators.h>
+#include <cit_support/generators.h>
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -49,7 +53,6 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
-/// \ingroup PkgCITGenerators
 /// holds the settings of `make_demo_pair_genus0()` and `make_demo_pair_genus1()`.
 struct Demo_pair_options
 {
@@ -70,7 +73,6 @@ struct Demo_pair_options
   bool offset_parameters = true;
 };
 
-/// \ingroup PkgCITGenerators
 /// reports the parameterization of a demo pair built by `make_demo_pair_genus0()` (with
 /// `Dimension == 3`: unit directions) or `make_demo_pair_genus1()` (with `Dimension == 2`:
 /// angles \f$(u, v) \in [0, 2\pi)^2\f$).
@@ -95,12 +97,13 @@ struct Demo_pair_result
 namespace internal {
 namespace demo_pairs {
 
+using internal::pi; // CGAL_PI (internal/triangulation.h)
+using internal::two_pi;
+
 using Vec3 = std::array<double, 3>;
 using Vec2 = std::array<double, 2>;
 using Triangle = std::array<std::size_t, 3>;
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double two_pi = 2. * pi;
 constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
 
 // Two parameters closer than this (chord distance of unit directions, or angle difference in
@@ -733,7 +736,6 @@ inline std::string counts(std::size_t nv, std::size_t nf) {
 } // namespace internal
 #endif // DOXYGEN_RUNNING
 
-/// \ingroup PkgCITGenerators
 /// fills `a` and `b` with two differently tessellated, non-isometric genus-0 surfaces and
 /// `a_to_b`, `b_to_a` with the exact images of their vertices on each other.
 ///
@@ -850,7 +852,6 @@ Demo_pair_result<3> make_demo_pair_genus0(TriangleMesh& a,
   return result;
 }
 
-/// \ingroup PkgCITGenerators
 /// fills `a` and `b` with two differently tessellated, non-isometric tori and `a_to_b`, `b_to_a`
 /// with the exact images of their vertices on each other.
 ///
@@ -972,4 +973,4 @@ Demo_pair_result<2> make_demo_pair_genus1(TriangleMesh& a,
 } // namespace Compatible_intrinsic_triangulations
 } // namespace CGAL
 
-#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_DEMO_PAIRS_H
+#endif // CIT_SUPPORT_DEMO_PAIRS_H

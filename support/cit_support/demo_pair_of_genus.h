@@ -1,16 +1,19 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_DEMO_PAIR_OF_GENUS_H
-#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_DEMO_PAIR_OF_GENUS_H
+#ifndef CIT_SUPPORT_DEMO_PAIR_OF_GENUS_H
+#define CIT_SUPPORT_DEMO_PAIR_OF_GENUS_H
 
+// Support code of the tests, benchmarks, examples and cit_map (support/README.md): not part of
+// the installed package.
+//
 /// \file demo_pair_of_genus.h
 /// A built-in pair of closed surfaces of any genus: two different tessellations of one smooth
 /// surface with \f$g\f$ handles, the second one deformed smoothly and non-isometrically, with
 /// the images of their vertices on each other. For demos, tests and benchmarks of surfaces with
 /// several handles that need no data files.
 
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
+#include <cit_support/demo_pairs.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -41,7 +44,6 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
-/// \ingroup PkgCITGenerators
 /// holds the settings of `make_demo_pair_of_genus()`.
 struct Demo_pair_of_genus_options
 {
@@ -59,7 +61,6 @@ struct Demo_pair_of_genus_options
   std::size_t anchors = 0;
 };
 
-/// \ingroup PkgCITGenerators
 /// reports what `make_demo_pair_of_genus()` built.
 struct Demo_pair_of_genus_result
 {
@@ -79,7 +80,6 @@ struct Demo_pair_of_genus_result
   std::string description;
 };
 
-/// \ingroup PkgCITGenerators
 /// returns the smallest `Demo_pair_of_genus_options::target_faces` that
 /// `make_demo_pair_of_genus()` accepts for `genus`: four times the \f$36 g + 28\f$ faces of its
 /// base plate. Coarser remeshings no longer resolve the rims of the holes: the two meshes are
@@ -358,7 +358,6 @@ in_built_order(const std::vector<Location>& images,
 } // namespace internal
 #endif // DOXYGEN_RUNNING
 
-/// \ingroup PkgCITGenerators
 /// fills `a` and `b` with two differently tessellated, non-isometric closed surfaces of genus
 /// `options.genus` and `a_to_b`, `b_to_a` with the images of their vertices on each other.
 ///
@@ -491,4 +490,4 @@ make_demo_pair_of_genus(TriangleMesh& a,
 } // namespace Compatible_intrinsic_triangulations
 } // namespace CGAL
 
-#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_DEMO_PAIR_OF_GENUS_H
+#endif // CIT_SUPPORT_DEMO_PAIR_OF_GENUS_H

@@ -1,9 +1,12 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_UV_ATLAS_H
-#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_UV_ATLAS_H
+#ifndef CIT_SUPPORT_UV_ATLAS_H
+#define CIT_SUPPORT_UV_ATLAS_H
 
+// Support code of the tests, benchmarks, examples and cit_map (support/README.md): not part of
+// the installed package.
+//
 /// \file uv_atlas.h
 /// Simple texture atlases (cylindrical, spherical and one chart per face) for demos and tests of
 /// texture transfer.
@@ -14,6 +17,7 @@
 /// faces: the edges between such faces are the seams of the atlas. Border halfedges are not
 /// written. Faces of any degree are accepted.
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -37,7 +41,6 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
-/// \ingroup PkgCITRef
 /// describes the frame chosen by `compute_cylindrical_uv_atlas()` and
 /// `compute_spherical_uv_atlas()`.
 struct Uv_atlas_result
@@ -69,9 +72,10 @@ struct Uv_atlas_result
 namespace internal {
 namespace uv_atlas {
 
-using Vec3 = std::array<double, 3>;
+using internal::pi; // CGAL_PI (internal/triangulation.h)
+using internal::two_pi;
 
-constexpr double pi = 3.14159265358979323846;
+using Vec3 = std::array<double, 3>;
 
 inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -256,7 +260,6 @@ void write_angle_atlas(const PolygonMesh& mesh,
 } // namespace internal
 #endif // DOXYGEN_RUNNING
 
-/// \ingroup PkgCITRef
 /// writes a cylindrical texture atlas of `mesh` into `uv`: the first texture coordinate is the
 /// angle around an axis divided by \f$2\pi\f$, the second the height along the axis, normalized
 /// to [0, 1] by the extent of the vertices.
@@ -328,7 +331,6 @@ compute_cylindrical_uv_atlas(const PolygonMesh& mesh, HalfedgeUVMap uv, VertexPo
   return r;
 }
 
-/// \ingroup PkgCITRef
 /// writes a cylindrical texture atlas of `mesh` into `uv`, with the internal vertex point map of
 /// `mesh`; see the overload with a vertex point map.
 template <class PolygonMesh, class HalfedgeUVMap>
@@ -336,7 +338,6 @@ Uv_atlas_result compute_cylindrical_uv_atlas(const PolygonMesh& mesh, HalfedgeUV
   return compute_cylindrical_uv_atlas(mesh, uv, get(CGAL::vertex_point, mesh));
 }
 
-/// \ingroup PkgCITRef
 /// writes a spherical (longitude-latitude) texture atlas of `mesh` into `uv`: the first texture
 /// coordinate is the longitude around an axis through the centroid divided by \f$2\pi\f$, the
 /// second the latitude, mapped to [0, 1] from the south pole to the north pole.
@@ -396,7 +397,6 @@ compute_spherical_uv_atlas(const PolygonMesh& mesh, HalfedgeUVMap uv, VertexPoin
   return r;
 }
 
-/// \ingroup PkgCITRef
 /// writes a spherical texture atlas of `mesh` into `uv`, with the internal vertex point map of
 /// `mesh`; see the overload with a vertex point map.
 template <class PolygonMesh, class HalfedgeUVMap>
@@ -404,7 +404,6 @@ Uv_atlas_result compute_spherical_uv_atlas(const PolygonMesh& mesh, HalfedgeUVMa
   return compute_spherical_uv_atlas(mesh, uv, get(CGAL::vertex_point, mesh));
 }
 
-/// \ingroup PkgCITRef
 /// writes a texture atlas of `mesh` into `uv` in which every face is its own chart, so every
 /// edge is a seam. It is meant for testing that seams are preserved.
 ///
@@ -478,4 +477,4 @@ bool compute_per_face_uv_atlas(const PolygonMesh& mesh, HalfedgeUVMap uv, double
 } // namespace Compatible_intrinsic_triangulations
 } // namespace CGAL
 
-#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_UV_ATLAS_H
+#endif // CIT_SUPPORT_UV_ATLAS_H
