@@ -1,20 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// texture_transfer: shows B's texture on A through a compatible intrinsic triangulation.
-// Usage: texture_transfer [--data-dir DIR] [--out OUT]
-//   DIR  the reference layout: A-orig-refined.obj (or A-orig.obj), B-orig-refined.obj (or
-//        B-orig.obj), AtoB.txt and BtoA.txt; default: a generated pair of tori (demo_pairs.h)
-//   OUT  the output directory (default texture_transfer_output)
-// Writes OUT/B_on_A.obj + B_on_A.mtl + checker.png (A's overlay with B's texture coordinates)
-// and OUT/B_checker_on_A.png: left B with its checkerboard, right A with B's checkerboard.
-
-#include "texture_on_overlay.h" // first: it compiles the stb implementations (render_png.h)
+// texture_transfer: extracts the overlay mesh of a compatible intrinsic triangulation (the
+// common refinement of A and B) and carries B's texture coordinates onto A through it.
+// Usage: texture_transfer [A B.obj AtoB BtoA [TEXTURE]]   (B.obj with texture coordinates)
+//   default: the genus-0 pair of data/ and data/checker.png
+// Writes B_on_A.obj (the overlay at its positions on A, with B's texture coordinates per corner),
+// B_on_A.mtl and a copy of TEXTURE: an OBJ viewer shows A with B's texture.
 
 #include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/OBJ_texture_coordinates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/IO/vertex_images.h>
-#include <CGAL/Compatible_intrinsic_triangulations/demo_pairs.h>
-#include <CGAL/Compatible_intrinsic_triangulations/uv_atlas.h>
+#include <CGAL/Compatible_intrinsic_triangulations/extract_overlay_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/interpolate.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -26,74 +23,84 @@
 #include <string>
 
 namespace CIT = CGAL::Compatible_intrinsic_triangulations;
-namespace fs = std::filesystem;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CIT::Compatible_intrinsic_triangulation_3<Mesh> Cit;
 typedef Cit::Face_location Loc;
 typedef Mesh::Vertex_index V;
 typedef Mesh::Halfedge_index H;
-typedef Mesh::Property_map<H, K::Point_2> UV_map;
 
 int main(int argc, char** argv) {
-  std::string data_dir;
-  fs::path out = "texture_transfer_output";
-  for(int i = 1; i < argc; i += 2) {
-    const std::string arg = argv[i];
-    if(i + 1 == argc || (arg != "--data-dir" && arg != "--out")) {
-      std::cerr << "usage: " << argv[0] << " [--data-dir DIR] [--out OUT]\n";
-      return EXIT_FAILURE;
-    }
-    if(arg == "--data-dir")
-      data_dir = argv[i + 1];
-    else
-      out = argv[i + 1];
-  }
+  const std::string file_a = argc > 1 ? argv[1] : CGAL::data_file_path("A.off");
+  const std::string file_b = argc > 2 ? argv[2] : CGAL::data_file_path("B.obj");
+  const std::string file_ab = argc > 3 ? argv[3] : CGAL::data_file_path("AtoB.txt");
+  const std::string file_ba = argc > 4 ? argv[4] : CGAL::data_file_path("BtoA.txt");
+  const std::filesystem::path texture = argc > 5 ? argv[5] : CGAL::data_file_path("checker.png");
 
-  // ---- A and B with the images of their vertices on each other
+  // B with its texture coordinates: one per corner (halfedge h: target(h) in face(h)), so that
+  // a vertex on a seam of the atlas has one value per side
   Mesh a, b;
+  auto uv_b = b.add_property_map<H, K::Point_2>("h:uv").first;
+  bool b_has_uv = false;
+  std::string error;
+  if(!CGAL::IO::read_polygon_mesh(file_a, a) ||
+     !CIT::IO::read_OBJ_with_texture_coordinates(file_b, b, uv_b, b_has_uv, error) || !b_has_uv)
+  {
+    std::cerr << "cannot read A, or B with texture coordinates " << error << '\n';
+    return EXIT_FAILURE;
+  }
   auto a_to_b = a.add_property_map<V, Loc>("v:image").first;
   auto b_to_a = b.add_property_map<V, Loc>("v:image").first;
-  UV_map uv_b = b.add_property_map<H, K::Point_2>("h:uv").first;
-  bool b_has_uv = false;
-  if(data_dir.empty()) {
-    CIT::make_demo_pair_genus1(a, b, a_to_b, b_to_a);
-  } else {
-    const fs::path d = data_dir;
-    const std::string s = fs::exists(d / "A-orig-refined.obj") ? "-orig-refined.obj" : "-orig.obj";
-    std::string error;
-    if(!CGAL::IO::read_polygon_mesh((d / ("A" + s)).string(), a) ||
-       !CIT::IO::read_OBJ_with_texture_coordinates((d / ("B" + s)).string(), b, uv_b, b_has_uv,
-                                                   error) ||
-       !CIT::IO::read_vertex_images((d / "AtoB.txt").string(), a, b, a_to_b).ok ||
-       !CIT::IO::read_vertex_images((d / "BtoA.txt").string(), b, a, b_to_a).ok)
-    {
-      std::cerr << data_dir << ": cannot read the meshes or the vertex images " << error << '\n';
-      return EXIT_FAILURE;
-    }
+  Cit cit(a, b);
+  if(!CIT::IO::read_vertex_images(file_ab, a, b, a_to_b) ||
+     !CIT::IO::read_vertex_images(file_ba, b, a, b_to_a) ||
+     cit.initialize(a_to_b, b_to_a) != CIT::OK)
+  {
+    std::cerr << "no CIT from these images (build_cit tells why)\n";
+    return EXIT_FAILURE;
   }
 
-  // ---- the CIT and its overlay, with the location of every polygon corner on A and on B
-  Cit cit(a, b);
-  if(const CIT::Error_code ec = cit.initialize(a_to_b, b_to_a); ec != CIT::OK) {
-    std::cerr << CIT::get_error_message(ec) << ": " << cit.message() << '\n';
+  // The overlay: its polygons are where one intrinsic triangle, one face of A and one face of B
+  // overlap. Each vertex gets its location on A and on B, each polygon corner its location in
+  // the face of A and in the face of B that contain the polygon.
+  Mesh overlay; // at its positions on A
+  auto on_a = overlay.add_property_map<V, Loc>("v:on_a").first;
+  auto on_b = overlay.add_property_map<V, Loc>("v:on_b").first;
+  auto corner_a = overlay.add_property_map<H, Loc>("h:on_a").first;
+  auto corner_b = overlay.add_property_map<H, Loc>("h:on_b").first;
+  if(CIT::extract_overlay_mesh(cit, overlay, on_a, on_b, corner_a, corner_b) != CIT::OK) {
+    std::cerr << "no overlay: " << cit.overlay_message() << '\n';
     return EXIT_FAILURE;
   }
-  // ---- B's texture coordinates (a cylindrical atlas if it has none), carried onto A per
-  // corner through the overlay: OBJ + MTL + texture image, and the picture
-  if(!b_has_uv && !CIT::compute_cylindrical_uv_atlas(b, uv_b)) {
-    std::cerr << "no texture atlas for B\n";
+  std::cout << "overlay: " << num_vertices(overlay) << " vertices, " << num_faces(overlay)
+            << " polygons\n";
+  // a closed mesh of the genus of A and B: the same Euler characteristic V - E + F
+  const auto euler = [](const Mesh& m) {
+    return long(m.num_vertices() + m.num_faces()) - long(m.num_edges());
+  };
+  if(!CGAL::is_closed(overlay) || euler(overlay) != euler(a)) {
+    std::cerr << "the overlay is not a closed mesh of the genus of A\n";
     return EXIT_FAILURE;
   }
-  std::string error;
-  std::size_t polygons = 0, overlay_vertices = 0;
-  if(!cit_examples::write_texture_on_overlay(cit, a, b, uv_b, out, error, polygons,
-                                             overlay_vertices)) {
-    std::cerr << error << '\n';
+
+  // B's texture coordinates at every corner, interpolated in the face of B holding the polygon:
+  // the seams of B's atlas stay seams on A
+  auto uv = overlay.add_property_map<H, K::Point_2>("h:uv").first;
+  for(H h : halfedges(overlay)) // no border halfedge: the overlay is closed
+    uv[h] = CIT::interpolate_corner(corner_b[h], b, uv_b);
+
+  // OBJ + MTL + the texture image next to them
+  const std::string texture_name = texture.filename().string();
+  std::error_code copy_error;
+  std::filesystem::copy_file(texture, texture_name,
+                             std::filesystem::copy_options::overwrite_existing, copy_error);
+  if(copy_error || !CIT::IO::write_MTL("B_on_A.mtl", "B_texture", texture_name, error) ||
+     !CIT::IO::write_OBJ_with_texture_coordinates("B_on_A.obj", overlay, overlay.points(), uv,
+                                                  "B_on_A.mtl", "B_texture", error))
+  {
+    std::cerr << "cannot write the outputs " << copy_error.message() << ' ' << error << '\n';
     return EXIT_FAILURE;
   }
-  std::cout << "overlay: " << polygons << " polygons, " << overlay_vertices << " vertices; wrote "
-            << (out / "B_on_A.obj").string() << " and " << (out / "B_checker_on_A.png").string()
-            << '\n';
+  std::cout << "wrote B_on_A.obj, B_on_A.mtl and " << texture_name << '\n';
   return EXIT_SUCCESS;
 }
