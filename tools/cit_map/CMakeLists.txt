@@ -4,7 +4,7 @@
 # translation units include neither, so that they compile in parallel with it: the command line
 # (options.cpp, help.cpp, also fuzzed on its own), the stop signals, the output directory, the
 # statistics table of the report, and the renderer (pictures.cpp with the headers of render/,
-# which the stb examples share).
+# which test_overlay, test_texture_io and the example-data generator share).
 add_executable(cit_map cit_map.cpp options.cpp help.cpp stop_signals.cpp output_dir.cpp
                        statistics.cpp pictures.cpp)
 target_link_libraries(cit_map PRIVATE CGAL::Compatible_intrinsic_triangulations CGAL::Data
