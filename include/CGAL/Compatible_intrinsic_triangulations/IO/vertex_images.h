@@ -159,6 +159,290 @@ inline std::string line_list(const std::vector<Vertex_image_entry>& entries) {
   return s;
 }
 
+// a failure of one of the passes of read_vertex_images(): its 1-based line (0: no line) and reason
+struct Vertex_image_read_failure
+{
+  std::size_t line = 0;
+  std::string reason;
+  Vertex_image_read_failure() = default;
+  Vertex_image_read_failure(std::size_t line, std::string reason)
+    : line(line)
+    , reason(std::move(reason)) {}
+  bool failed() const { return !reason.empty(); }
+};
+
+// pass 1 of read_vertex_images(): parses the lines of `in` and groups them by source vertex
+// (identical duplicate lines collapse)
+inline Vertex_image_read_failure
+group_vertex_image_lines(std::istream& in,
+                         std::size_t n_src,
+                         std::size_t n_dst,
+                         std::vector<std::vector<Vertex_image_entry>>& groups) {
+  using Read_failure = Vertex_image_read_failure;
+  std::string line;
+  std::size_t line_number = 0;
+  while(std::getline(in, line)) {
+    ++line_number;
+    const std::vector<std::string> fields = internal::split_fields(line);
+    if(fields.empty())
+      continue;
+    if(fields.size() < 3)
+      return Read_failure(line_number, "expected three fields 'src dst weight', found " +
+                                           std::to_string(fields.size()));
+    if(fields.size() > 3)
+      return Read_failure(line_number,
+                          "extra field '" + fields[3] + "' (expected exactly 'src dst weight')");
+
+    std::size_t index[2] = {0, 0};
+    const char* role[2] = {"source", "target"};
+    for(int k = 0; k < 2; ++k) {
+      switch(internal::parse_index(fields[k], index[k])) {
+      case internal::Index_parse::OK:
+        break;
+      case internal::Index_parse::NOT_INTEGER:
+        return Read_failure(line_number,
+                            std::string(role[k]) + " index '" + fields[k] + "' is not an integer");
+      case internal::Index_parse::NEGATIVE:
+        return Read_failure(line_number,
+                            "negative " + std::string(role[k]) + " index " + fields[k]);
+      case internal::Index_parse::TOO_LARGE:
+        return Read_failure(line_number, std::string(role[k]) + " vertex " + fields[k] +
+                                             " out of range [0, " +
+                                             std::to_string(k == 0 ? n_src : n_dst) + ")");
+      }
+    }
+    double w = 0;
+    if(!internal::parse_real(fields[2], w))
+      return Read_failure(line_number, "weight '" + fields[2] + "' is not a number");
+    if(index[0] >= n_src)
+      return Read_failure(line_number, "source vertex " + std::to_string(index[0]) +
+                                           " out of range [0, " + std::to_string(n_src) + ")");
+    if(index[1] >= n_dst)
+      return Read_failure(line_number, "target vertex " + std::to_string(index[1]) +
+                                           " out of range [0, " + std::to_string(n_dst) + ")");
+    if(!std::isfinite(w))
+      return Read_failure(line_number, "weight '" + fields[2] + "' is not finite");
+    if(w < 0. || w > 1.)
+      return Read_failure(line_number, "weight " + fields[2] + " outside [0, 1]");
+    if(w == 0.)
+      w = 0.; // no negative zero
+
+    std::vector<Vertex_image_entry>& group = groups[index[0]];
+    bool duplicate = false;
+    for(const Vertex_image_entry& e : group) {
+      if(e.dst != index[1])
+        continue;
+      if(e.weight != w)
+        return Read_failure(line_number,
+                            "conflicting weights for source vertex " + std::to_string(index[0]) +
+                                " and target vertex " + std::to_string(index[1]) + ": " +
+                                fields[2] + " here, " + internal::number_to_string(e.weight) +
+                                " on line " + std::to_string(e.line) + " (repeated target vertex)");
+      duplicate = true; // identical duplicate: collapse
+      break;
+    }
+    if(duplicate)
+      continue;
+    if(group.size() == 3)
+      return Read_failure(line_number, "source vertex " + std::to_string(index[0]) +
+                                           " has more than 3 entries (also on " +
+                                           internal::line_list(group) + ")");
+    group.push_back(Vertex_image_entry{index[1], w, line_number});
+  }
+  if(in.bad())
+    return Read_failure(0, "read error after line " + std::to_string(line_number));
+
+  return Read_failure();
+}
+
+// pass 2 of read_vertex_images(): turns the group of entries of every source vertex into a face
+// location of the target mesh (vertex, edge or face point, face points near an edge snapped)
+template <class TriangleMesh, class Location>
+class Vertex_image_locator
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using FT = typename Location::second_type::value_type;
+
+public:
+  Vertex_image_locator(const TriangleMesh& target,
+                       const std::vector<vertex_descriptor>& dst_vertices,
+                       double snap_threshold,
+                       double sum_tolerance)
+    : target(target)
+    , dst_vertices(dst_vertices)
+    , threshold(snap_threshold)
+    , sum_tolerance(sum_tolerance) {
+    for(auto e : edges(target))
+      canonical.insert(halfedge(e, target));
+  }
+
+  // the location of source vertex s from its entries `all_entries`; counts the kinds of points
+  // and the vertex-to-vertex pairs in `counts`
+  Vertex_image_read_failure locate(std::size_t s,
+                                   std::size_t n_src,
+                                   const std::vector<Vertex_image_entry>& all_entries,
+                                   Location& loc,
+                                   Vertex_image_read_result& counts) const {
+    using Read_failure = Vertex_image_read_failure;
+    if(all_entries.empty())
+      return Read_failure(0, "missing source vertex: source vertex " + std::to_string(s) +
+                                 " has no image (every source vertex in [0, " +
+                                 std::to_string(n_src) + ") needs one)");
+    const std::size_t at = all_entries.front().line;
+    const std::string who =
+        "source vertex " + std::to_string(s) + " (" + line_list(all_entries) + "): ";
+
+    // summed in increasing order: floating-point addition is not associative, and the verdict
+    // must not depend on the order of the lines (write_vertex_images() writes corner order)
+    std::array<double, 3> sorted = {0., 0., 0.};
+    for(std::size_t k = 0; k < all_entries.size(); ++k)
+      sorted[k] = all_entries[k].weight;
+    std::sort(sorted.begin(), sorted.begin() + all_entries.size());
+    double sum = 0;
+    for(std::size_t k = 0; k < all_entries.size(); ++k)
+      sum += sorted[k];
+    if(all_entries.size() >= 2 && !(std::abs(sum - 1.) <= sum_tolerance))
+      return Read_failure(at, who + "weights sum to " + number_to_string(sum) +
+                                  ", not 1 (tolerance " + number_to_string(sum_tolerance) + ")");
+    const std::vector<Vertex_image_entry>& group = all_entries;
+    // an edge point with weight 0 at one end is the vertex point of the other end, which must
+    // be given as such (one line of weight 1, as write_vertex_images() writes it): as for a
+    // face point that snapping would turn into a vertex point, a vertex-to-vertex image is a
+    // decision (the pair must be mutual), not a rounding
+    if(group.size() == 2 && (group[0].weight == 0. || group[1].weight == 0.))
+      return Read_failure(at, who +
+                                  "an edge point with weight 0 at one end is a vertex point: give "
+                                  "it as the single line '" +
+                                  std::to_string(s) + " " +
+                                  std::to_string(group[group[0].weight == 0. ? 1 : 0].dst) + " 1'");
+    std::string error;
+    if(group.size() == 1) {
+      error = vertex_location(group.front(), loc);
+      if(error.empty()) {
+        ++counts.number_of_vertex_points;
+        counts.vertex_pairs.emplace_back(s, group.front().dst);
+      }
+    } else if(group.size() == 2) {
+      error = edge_location(group[0].dst, group[0].weight, group[1].dst, group[1].weight, loc);
+      if(error.empty())
+        ++counts.number_of_edge_points;
+    } else {
+      error = face_location(group, loc, counts);
+    }
+    if(!error.empty())
+      return Read_failure(at, who + error);
+    return Read_failure();
+  }
+
+private:
+  // vertex point (weight exactly 1), stored in the face of an incoming halfedge of the target
+  // vertex
+  std::string vertex_location(const Vertex_image_entry& e, Location& loc) const {
+    if(e.weight != 1.)
+      return "a vertex point must have weight exactly 1, found " + number_to_string(e.weight);
+    const vertex_descriptor v = dst_vertices[e.dst];
+    face_descriptor f = GT::null_face();
+    if(halfedge(v, target) != GT::null_halfedge()) {
+      for(halfedge_descriptor h : halfedges_around_target(v, target))
+        if(!is_border(h, target)) {
+          f = face(h, target);
+          break;
+        }
+    }
+    if(f == GT::null_face())
+      return "target vertex " + std::to_string(e.dst) + " has no incident face";
+    std::array<vertex_descriptor, 3> corners;
+    if(!triangle_corners(f, target, corners))
+      return "a face incident to target vertex " + std::to_string(e.dst) + " is not a triangle";
+    const int slot = corner_slot(corners, v);
+    loc.first = f;
+    loc.second = {FT(0), FT(0), FT(0)};
+    loc.second[slot] = FT(1);
+    return std::string();
+  }
+
+  // edge point on the target edge joining dst vertices i0 and i1, stored in the face of the
+  // edge's canonical halfedge (its opposite if that one is a border halfedge)
+  std::string
+  edge_location(std::size_t i0, double w0, std::size_t i1, double w1, Location& loc) const {
+    const vertex_descriptor v0 = dst_vertices[i0];
+    const vertex_descriptor v1 = dst_vertices[i1];
+    const std::string name = std::to_string(i0) + "-" + std::to_string(i1);
+    const std::pair<halfedge_descriptor, bool> hb = halfedge(v0, v1, target);
+    if(!hb.second)
+      return "target vertices " + std::to_string(i0) + " and " + std::to_string(i1) +
+             " are not joined by an edge";
+    // canonical halfedge (the one `halfedge(e)` gives for `e` in `edges(target)`; Surface_mesh's
+    // `edge(h)` remembers `h`, so `halfedge(edge(h))` may be either halfedge of the edge)
+    halfedge_descriptor h = hb.first;
+    if(canonical.count(h) == 0)
+      h = opposite(h, target);
+    if(is_border(h, target))
+      h = opposite(h, target);
+    if(is_border(h, target))
+      return "target edge " + name + " has no incident face";
+    const face_descriptor f = face(h, target);
+    std::array<vertex_descriptor, 3> c;
+    if(!triangle_corners(f, target, c))
+      return "a face incident to target edge " + name + " is not a triangle";
+    loc.first = f;
+    loc.second = {FT(0), FT(0), FT(0)};
+    loc.second[corner_slot(c, v0)] = FT(w0);
+    loc.second[corner_slot(c, v1)] = FT(w1);
+    return std::string();
+  }
+
+  // face point in the target face spanned by the three vertices, snapped to the edge opposite
+  // its smallest coordinate if that is below the snap threshold
+  std::string face_location(const std::vector<Vertex_image_entry>& group,
+                            Location& loc,
+                            Vertex_image_read_result& counts) const {
+    const vertex_descriptor v[3] = {dst_vertices[group[0].dst], dst_vertices[group[1].dst],
+                                    dst_vertices[group[2].dst]};
+    const face_descriptor f = face_spanned_by(v[0], v[1], v[2], target);
+    if(f == GT::null_face())
+      return "target vertices " + std::to_string(group[0].dst) + " " +
+             std::to_string(group[1].dst) + " " + std::to_string(group[2].dst) +
+             " do not span a target face";
+    std::array<vertex_descriptor, 3> corners;
+    triangle_corners(f, target, corners);
+    std::array<double, 3> b = {0., 0., 0.};
+    std::array<std::size_t, 3> slot_dst = {0, 0, 0};
+    for(int k = 0; k < 3; ++k) {
+      const int slot = corner_slot(corners, v[k]);
+      b[slot] = group[k].weight;
+      slot_dst[slot] = group[k].dst;
+    }
+    const int m = int(std::min_element(b.begin(), b.end()) - b.begin());
+    if(b[m] < threshold) {
+      // snap: drop the smallest coordinate, renormalize the others, store as an edge point
+      const int i = (m + 1) % 3, j = (m + 2) % 3;
+      const double rest = b[i] + b[j];
+      const double wi = b[i] / rest, wj = b[j] / rest;
+      if(wi == 0. || wj == 0.)
+        return "snapping the face point would make it a vertex point";
+      const std::string error = edge_location(slot_dst[i], wi, slot_dst[j], wj, loc);
+      if(!error.empty())
+        return error;
+      ++counts.number_of_snapped_points;
+      ++counts.number_of_edge_points;
+    } else {
+      loc.first = f;
+      loc.second = {FT(b[0]), FT(b[1]), FT(b[2])};
+      ++counts.number_of_face_points;
+    }
+    return std::string();
+  }
+
+  const TriangleMesh& target;
+  const std::vector<vertex_descriptor>& dst_vertices;
+  double threshold, sum_tolerance;
+  std::unordered_set<halfedge_descriptor> canonical;
+};
+
 } // namespace internal
 #endif // DOXYGEN_RUNNING
 
@@ -212,7 +496,6 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
                                             const Vertex_image_options& options = {}) {
   using GT = boost::graph_traits<TriangleMesh>;
   using vertex_descriptor = typename GT::vertex_descriptor;
-  using halfedge_descriptor = typename GT::halfedge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
   using Location = typename boost::property_traits<ImageMap>::value_type;
   using FT = typename Location::second_type::value_type;
@@ -251,237 +534,22 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
   if(!in)
     return fail("cannot open file for reading");
 
-  // ---- pass 1: parse and group the lines by source vertex
+  // pass 1: parse and group the lines by source vertex
   std::vector<std::vector<Entry>> groups(n_src);
-  std::string line;
-  std::size_t line_number = 0;
-  while(std::getline(in, line)) {
-    ++line_number;
-    const std::vector<std::string> fields = internal::split_fields(line);
-    if(fields.empty())
-      continue;
-    if(fields.size() < 3)
-      return fail_at(line_number, "expected three fields 'src dst weight', found " +
-                                      std::to_string(fields.size()));
-    if(fields.size() > 3)
-      return fail_at(line_number,
-                     "extra field '" + fields[3] + "' (expected exactly 'src dst weight')");
-
-    std::size_t index[2] = {0, 0};
-    const char* role[2] = {"source", "target"};
-    for(int k = 0; k < 2; ++k) {
-      switch(internal::parse_index(fields[k], index[k])) {
-      case internal::Index_parse::OK:
-        break;
-      case internal::Index_parse::NOT_INTEGER:
-        return fail_at(line_number,
-                       std::string(role[k]) + " index '" + fields[k] + "' is not an integer");
-      case internal::Index_parse::NEGATIVE:
-        return fail_at(line_number, "negative " + std::string(role[k]) + " index " + fields[k]);
-      case internal::Index_parse::TOO_LARGE:
-        return fail_at(line_number, std::string(role[k]) + " vertex " + fields[k] +
-                                        " out of range [0, " +
-                                        std::to_string(k == 0 ? n_src : n_dst) + ")");
-      }
-    }
-    double w = 0;
-    if(!internal::parse_real(fields[2], w))
-      return fail_at(line_number, "weight '" + fields[2] + "' is not a number");
-    if(index[0] >= n_src)
-      return fail_at(line_number, "source vertex " + std::to_string(index[0]) +
-                                      " out of range [0, " + std::to_string(n_src) + ")");
-    if(index[1] >= n_dst)
-      return fail_at(line_number, "target vertex " + std::to_string(index[1]) +
-                                      " out of range [0, " + std::to_string(n_dst) + ")");
-    if(!std::isfinite(w))
-      return fail_at(line_number, "weight '" + fields[2] + "' is not finite");
-    if(w < 0. || w > 1.)
-      return fail_at(line_number, "weight " + fields[2] + " outside [0, 1]");
-    if(w == 0.)
-      w = 0.; // no negative zero
-
-    std::vector<Entry>& group = groups[index[0]];
-    bool duplicate = false;
-    for(const Entry& e : group) {
-      if(e.dst != index[1])
-        continue;
-      if(e.weight != w)
-        return fail_at(line_number, "conflicting weights for source vertex " +
-                                        std::to_string(index[0]) + " and target vertex " +
-                                        std::to_string(index[1]) + ": " + fields[2] + " here, " +
-                                        internal::number_to_string(e.weight) + " on line " +
-                                        std::to_string(e.line) + " (repeated target vertex)");
-      duplicate = true; // identical duplicate: collapse
-      break;
-    }
-    if(duplicate)
-      continue;
-    if(group.size() == 3)
-      return fail_at(line_number, "source vertex " + std::to_string(index[0]) +
-                                      " has more than 3 entries (also on " +
-                                      internal::line_list(group) + ")");
-    group.push_back(Entry{index[1], w, line_number});
-  }
-  if(in.bad())
-    return fail("read error after line " + std::to_string(line_number));
-
-  // ---- pass 2: turn every group into a face location
+  internal::Vertex_image_read_failure failure =
+      internal::group_vertex_image_lines(in, n_src, n_dst, groups);
+  // pass 2: turn every group into a face location
   std::vector<Location> locations(n_src);
-  std::size_t n_vertex = 0, n_edge = 0, n_face = 0, n_snapped = 0;
-  std::vector<std::pair<std::size_t, std::size_t>> vertex_pairs;
-  std::array<vertex_descriptor, 3> corners;
-
-  std::unordered_set<halfedge_descriptor> canonical;
-  for(auto e : edges(target))
-    canonical.insert(halfedge(e, target));
-
-  // Edge point on the target edge joining dst vertices i0 and i1, stored in the face of the
-  // edge's canonical halfedge (its opposite if that one is a border halfedge).
-  auto make_edge_location = [&](std::size_t i0, double w0, std::size_t i1, double w1,
-                                Location& loc) -> std::string {
-    const vertex_descriptor v0 = dst_vertices[i0];
-    const vertex_descriptor v1 = dst_vertices[i1];
-    const std::string name = std::to_string(i0) + "-" + std::to_string(i1);
-    const std::pair<halfedge_descriptor, bool> hb = halfedge(v0, v1, target);
-    if(!hb.second)
-      return "target vertices " + std::to_string(i0) + " and " + std::to_string(i1) +
-             " are not joined by an edge";
-    // canonical halfedge (the one `halfedge(e)` gives for `e` in `edges(target)`; Surface_mesh's
-    // `edge(h)` remembers `h`, so `halfedge(edge(h))` may be either halfedge of the edge)
-    halfedge_descriptor h = hb.first;
-    if(canonical.count(h) == 0)
-      h = opposite(h, target);
-    if(is_border(h, target))
-      h = opposite(h, target);
-    if(is_border(h, target))
-      return "target edge " + name + " has no incident face";
-    const face_descriptor f = face(h, target);
-    std::array<vertex_descriptor, 3> c;
-    if(!internal::triangle_corners(f, target, c))
-      return "a face incident to target edge " + name + " is not a triangle";
-    loc.first = f;
-    loc.second = {FT(0), FT(0), FT(0)};
-    loc.second[internal::corner_slot(c, v0)] = FT(w0);
-    loc.second[internal::corner_slot(c, v1)] = FT(w1);
-    return std::string();
-  };
-
-  for(std::size_t s = 0; s < n_src; ++s) {
-    const std::vector<Entry>& all_entries = groups[s];
-    if(all_entries.empty())
-      return fail("missing source vertex: source vertex " + std::to_string(s) +
-                  " has no image (every source vertex in [0, " + std::to_string(n_src) +
-                  ") needs one)");
-    const std::size_t at = all_entries.front().line;
-    const std::string who =
-        "source vertex " + std::to_string(s) + " (" + internal::line_list(all_entries) + "): ";
-
-    // summed in increasing order: floating-point addition is not associative, and the verdict
-    // must not depend on the order of the lines (write_vertex_images() writes corner order)
-    std::array<double, 3> sorted = {0., 0., 0.};
-    for(std::size_t k = 0; k < all_entries.size(); ++k)
-      sorted[k] = all_entries[k].weight;
-    std::sort(sorted.begin(), sorted.begin() + all_entries.size());
-    double sum = 0;
-    for(std::size_t k = 0; k < all_entries.size(); ++k)
-      sum += sorted[k];
-    if(all_entries.size() >= 2 && !(std::abs(sum - 1.) <= sum_tolerance))
-      return fail_at(at, who + "weights sum to " + internal::number_to_string(sum) +
-                             ", not 1 (tolerance " + internal::number_to_string(sum_tolerance) +
-                             ")");
-    const std::vector<Entry>& group = all_entries;
-    // an edge point with weight 0 at one end is the vertex point of the other end, which must
-    // be given as such (one line of weight 1, as write_vertex_images() writes it): as for a
-    // face point that snapping would turn into a vertex point, a vertex-to-vertex image is a
-    // decision (the pair must be mutual), not a rounding
-    if(group.size() == 2 && (group[0].weight == 0. || group[1].weight == 0.))
-      return fail_at(at, who +
-                             "an edge point with weight 0 at one end is a vertex point: give it "
-                             "as the single line '" +
-                             std::to_string(s) + " " +
-                             std::to_string(group[group[0].weight == 0. ? 1 : 0].dst) + " 1'");
-
-    Location& loc = locations[s];
-    if(group.size() == 1) {
-      const Entry& e = group.front();
-      if(e.weight != 1.)
-        return fail_at(at, who + "a vertex point must have weight exactly 1, found " +
-                               internal::number_to_string(e.weight));
-      const vertex_descriptor v = dst_vertices[e.dst];
-      face_descriptor f = GT::null_face();
-      if(halfedge(v, target) != GT::null_halfedge()) {
-        for(halfedge_descriptor h : halfedges_around_target(v, target))
-          if(!is_border(h, target)) {
-            f = face(h, target);
-            break;
-          }
-      }
-      if(f == GT::null_face())
-        return fail_at(at,
-                       who + "target vertex " + std::to_string(e.dst) + " has no incident face");
-      if(!internal::triangle_corners(f, target, corners))
-        return fail_at(at, who + "a face incident to target vertex " + std::to_string(e.dst) +
-                               " is not a triangle");
-      const int slot = internal::corner_slot(corners, v);
-      loc.first = f;
-      loc.second = {FT(0), FT(0), FT(0)};
-      loc.second[slot] = FT(1);
-      ++n_vertex;
-      vertex_pairs.emplace_back(s, e.dst);
-    } else if(group.size() == 2) {
-      const std::string error =
-          make_edge_location(group[0].dst, group[0].weight, group[1].dst, group[1].weight, loc);
-      if(!error.empty())
-        return fail_at(at, who + error);
-      ++n_edge;
-    } else {
-      const vertex_descriptor v[3] = {dst_vertices[group[0].dst], dst_vertices[group[1].dst],
-                                      dst_vertices[group[2].dst]};
-      const face_descriptor f = internal::face_spanned_by(v[0], v[1], v[2], target);
-      if(f == GT::null_face())
-        return fail_at(at, who + "target vertices " + std::to_string(group[0].dst) + " " +
-                               std::to_string(group[1].dst) + " " + std::to_string(group[2].dst) +
-                               " do not span a target face");
-      internal::triangle_corners(f, target, corners);
-      std::array<double, 3> b = {0., 0., 0.};
-      std::array<std::size_t, 3> slot_dst = {0, 0, 0};
-      for(int k = 0; k < 3; ++k) {
-        const int slot = internal::corner_slot(corners, v[k]);
-        b[slot] = group[k].weight;
-        slot_dst[slot] = group[k].dst;
-      }
-
-      const int m = int(std::min_element(b.begin(), b.end()) - b.begin());
-      if(b[m] < threshold) {
-        // snap: drop the smallest coordinate, renormalize the others, store as an edge point
-        const int i = (m + 1) % 3, j = (m + 2) % 3;
-        const double rest = b[i] + b[j];
-        const double wi = b[i] / rest, wj = b[j] / rest;
-        if(wi == 0. || wj == 0.)
-          return fail_at(at, who + "snapping the face point would make it a vertex point");
-        const std::string error = make_edge_location(slot_dst[i], wi, slot_dst[j], wj, loc);
-        if(!error.empty())
-          return fail_at(at, who + error);
-        ++n_snapped;
-        ++n_edge;
-      } else {
-        loc.first = f;
-        loc.second = {FT(b[0]), FT(b[1]), FT(b[2])};
-        ++n_face;
-      }
-    }
-  }
+  const internal::Vertex_image_locator<TriangleMesh, Location> locator(target, dst_vertices,
+                                                                       threshold, sum_tolerance);
+  for(std::size_t s = 0; s < n_src && !failure.failed(); ++s)
+    failure = locator.locate(s, n_src, groups[s], locations[s], result);
+  if(failure.failed())
+    return failure.line == 0 ? fail(failure.reason) : fail_at(failure.line, failure.reason);
 
   for(std::size_t s = 0; s < n_src; ++s)
     put(images, src_vertices[s], locations[s]);
-
-  result = Vertex_image_read_result();
   result.ok = true;
-  result.number_of_vertex_points = n_vertex;
-  result.number_of_edge_points = n_edge;
-  result.number_of_face_points = n_face;
-  result.number_of_snapped_points = n_snapped;
-  result.vertex_pairs = std::move(vertex_pairs);
   return result;
 }
 
