@@ -13,6 +13,8 @@
 /// texture coordinates in different faces, which is how UV seams are represented. Border
 /// halfedges carry no texture coordinate.
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/obj_texture_io.h>
+
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -42,187 +44,6 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace IO {
-
-#ifndef DOXYGEN_RUNNING
-namespace internal {
-namespace obj_texture {
-
-template <class T, class = void>
-struct Has_xy : std::false_type
-{
-};
-
-template <class T>
-struct Has_xy<
-    T,
-    std::void_t<decltype(std::declval<const T&>().x()), decltype(std::declval<const T&>().y())>>
-  : std::true_type
-{
-};
-
-// Component i (0 or 1) of a 2D value: x()/y() for CGAL points, operator[] otherwise.
-template <class T>
-double uv_component(const T& p, int i) {
-  if constexpr(Has_xy<T>::value)
-    return CGAL::to_double(i == 0 ? p.x() : p.y());
-  else
-    return CGAL::to_double(p[i]);
-}
-
-template <class T>
-T make_uv(double u, double v) {
-  if constexpr(std::is_constructible<T, double, double>::value)
-    return T(u, v);
-  else
-    return T{u, v};
-}
-
-inline bool is_space(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
-}
-
-inline bool has_space(const std::string& s) {
-  for(char c : s)
-    if(is_space(c))
-      return true;
-  return false;
-}
-
-// Splits a line into whitespace-separated tokens; a '#' starts a comment that runs to the end of
-// the line.
-inline std::vector<std::string> tokens_of(const std::string& line) {
-  std::vector<std::string> tokens;
-  std::size_t i = 0;
-  const std::size_t n = line.size();
-  while(i < n) {
-    while(i < n && is_space(line[i]))
-      ++i;
-    if(i < n && line[i] == '#')
-      break;
-    std::size_t j = i;
-    while(j < n && !is_space(line[j]) && line[j] != '#')
-      ++j;
-    if(j > i)
-      tokens.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return tokens;
-}
-
-// Parses a whole token as a finite double, locale independent.
-inline bool parse_real(const std::string& s, double& value) {
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  if(first != last && *first == '+') {
-    ++first;
-    if(first != last && (*first == '+' || *first == '-'))
-      return false;
-  }
-  if(first == last)
-    return false;
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
-  if(ec != std::errc() || ptr != last || !std::isfinite(v))
-    return false;
-  value = v;
-  return true;
-}
-
-// Parses a whole token as a signed integer. Returns false if it is not an integer; sets
-// `overflow` if it is one that does not fit.
-inline bool parse_integer(const std::string& s, long long& value, bool& overflow) {
-  overflow = false;
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  if(first != last && *first == '+') {
-    ++first;
-    if(first != last && *first == '-')
-      return false;
-  }
-  const char* digits = (first != last && *first == '-') ? first + 1 : first;
-  if(digits == last)
-    return false;
-  for(const char* p = digits; p != last; ++p)
-    if(*p < '0' || *p > '9')
-      return false;
-  long long v = 0;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if(ec == std::errc::result_out_of_range) {
-    overflow = true;
-    return true;
-  }
-  if(ec != std::errc() || ptr != last)
-    return false;
-  value = v;
-  return true;
-}
-
-// One corner of an `f` line, before the positive indices are checked against the final counts.
-// Indices are 0-based; `-1` for an absent texture coordinate.
-struct Corner
-{
-  long long vertex = -1;
-  long long texture = -1;
-};
-
-struct Face_record
-{
-  std::vector<Corner> corners;
-  std::size_t line = 0;
-  bool textured = false;
-};
-
-inline std::string write_real(double x) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os.precision(std::numeric_limits<double>::max_digits10);
-  os << x;
-  return os.str();
-}
-
-inline bool
-write_file(const std::string& filename, const std::string& contents, std::string& error) {
-  std::ofstream out(filename, std::ios::binary);
-  if(!out) {
-    error = filename + ": cannot open file for writing";
-    return false;
-  }
-  out << contents;
-  out.flush();
-  if(!out) {
-    error = filename + ": write error";
-    return false;
-  }
-  return true;
-}
-
-// Writes the `v` lines of `mesh` into `os` and fills `index` (0-based position in
-// `vertices(mesh)`).
-template <class PolygonMesh, class VertexPointMap>
-bool write_vertices(std::ostream& os,
-                    const PolygonMesh& mesh,
-                    VertexPointMap vpm,
-                    std::unordered_map<typename boost::graph_traits<PolygonMesh>::vertex_descriptor,
-                                       std::size_t>& index,
-                    const std::string& filename,
-                    std::string& error) {
-  std::size_t i = 0;
-  for(auto v : vertices(mesh)) {
-    const auto& p = get(vpm, v);
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) {
-      error = filename + ": vertex " + std::to_string(i) + " has a non-finite coordinate";
-      return false;
-    }
-    os << "v " << write_real(c[0]) << ' ' << write_real(c[1]) << ' ' << write_real(c[2]) << '\n';
-    index.emplace(v, i++);
-  }
-  return true;
-}
-
-} // namespace obj_texture
-} // namespace internal
-#endif // DOXYGEN_RUNNING
 
 /// \ingroup PkgCITIO
 /// reads the Wavefront OBJ file `filename` into `mesh`, with its per-corner texture coordinates
@@ -320,93 +141,18 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
     const std::string& keyword = tokens[0];
 
     if(keyword == "v" || keyword == "vt") {
-      const bool is_vertex = (keyword == "v");
-      const std::size_t min_count = is_vertex ? 3 : 1;
-      const std::size_t max_count = is_vertex ? 6 : 3;
-      const std::size_t count = tokens.size() - 1;
-      if(count < min_count)
-        return fail_at(line_number, "'" + keyword + "' needs at least " +
-                                        std::to_string(min_count) + " coordinate" +
-                                        (min_count > 1 ? "s" : "") + ", found " +
-                                        std::to_string(count));
-      if(count > max_count)
-        return fail_at(line_number, "'" + keyword + "' has " + std::to_string(count) +
-                                        " values (at most " + std::to_string(max_count) + ")");
-      std::array<double, 3> c{0., 0., 0.};
-      for(std::size_t k = 1; k < tokens.size(); ++k) {
-        double x = 0;
-        if(!I::parse_real(tokens[k], x))
-          return fail_at(line_number, "'" + tokens[k] + "' is not a finite number");
-        if(k <= 3)
-          c[k - 1] = x;
-      }
-      if(is_vertex)
-        points.push_back(c);
-      else
-        texture_coordinates.push_back(std::array<double, 2>{c[0], c[1]});
+      const I::Obj_read_failure r =
+          I::read_coordinate_line(tokens, line_number, points, texture_coordinates);
+      if(r.failed())
+        return fail_at(r.line, r.reason);
       continue;
     }
 
     if(keyword == "f") {
-      I::Face_record face;
-      face.line = line_number;
-      const std::size_t count = tokens.size() - 1;
-      if(count < 3)
-        return fail_at(line_number, "face has " + std::to_string(count) + " corner" +
-                                        (count == 1 ? "" : "s") + " (at least 3 needed)");
-      for(std::size_t k = 1; k < tokens.size(); ++k) {
-        const std::string& token = tokens[k];
-        // split at '/': i, i/t, i/t/n or i//n
-        std::vector<std::string> parts(1);
-        for(char ch : token) {
-          if(ch == '/')
-            parts.emplace_back();
-          else
-            parts.back().push_back(ch);
-        }
-        if(parts.size() > 3 || parts[0].empty() || (parts.size() == 2 && parts[1].empty()) ||
-           (parts.size() == 3 && parts[2].empty()))
-          return fail_at(line_number,
-                         "malformed face corner '" + token + "' (expected i, i/t, i/t/n or i//n)");
-        const std::size_t defined[2] = {points.size(), texture_coordinates.size()};
-        const char* what[3] = {"vertex", "texture coordinate", "normal"};
-        long long resolved[2] = {-1, -1};
-        for(std::size_t p = 0; p < parts.size(); ++p) {
-          if(parts[p].empty())
-            continue;
-          long long value = 0;
-          bool overflow = false;
-          if(!I::parse_integer(parts[p], value, overflow))
-            return fail_at(line_number,
-                           std::string(what[p]) + " index '" + parts[p] + "' is not an integer");
-          if(overflow)
-            return fail_at(line_number,
-                           std::string(what[p]) + " index " + parts[p] + " is out of range");
-          if(value == 0)
-            return fail_at(line_number,
-                           std::string(what[p]) + " index 0 is invalid (OBJ indices start at 1)");
-          if(p == 2)
-            continue; // normal indices are ignored
-          if(value < 0) {
-            // compare without negating `value`: -LLONG_MIN overflows
-            if(value < -static_cast<long long>(defined[p]))
-              return fail_at(line_number, "relative " + std::string(what[p]) + " index " +
-                                              parts[p] + " refers before the first " + what[p] +
-                                              " (" + std::to_string(defined[p]) +
-                                              " defined so far)");
-            resolved[p] = static_cast<long long>(defined[p]) + value;
-          } else {
-            resolved[p] = value - 1; // checked against the final count in pass 2
-          }
-        }
-        const bool textured = (resolved[1] >= 0);
-        if(k == 1)
-          face.textured = textured;
-        else if(textured != face.textured)
-          return fail_at(line_number, "face mixes corners with and without texture coordinates");
-        face.corners.push_back(I::Corner{resolved[0], resolved[1]});
-      }
-      faces.push_back(std::move(face));
+      const I::Obj_read_failure r =
+          I::read_face_line(tokens, line_number, points.size(), texture_coordinates.size(), faces);
+      if(r.failed())
+        return fail_at(r.line, r.reason);
       continue;
     }
 
@@ -420,70 +166,19 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
   if(in.bad())
     return fail("read error");
 
+  auto fail_with = [&](const I::Obj_read_failure& r) {
+    return r.line == 0 ? fail(r.reason) : fail_at(r.line, r.reason);
+  };
   // ---- pass 2: index ranges, repeated vertices, consistency of texture coordinates
-  if(faces.empty())
-    return fail("the file has no face");
+  const I::Obj_read_failure checked =
+      I::check_faces(points.size(), texture_coordinates.size(), faces);
+  if(checked.failed())
+    return fail_with(checked);
+  // ---- pass 3: a scratch copy first, so that a refused face leaves `mesh` untouched
+  const I::Obj_read_failure added = I::check_faces_can_be_added<PolygonMesh>(points.size(), faces);
+  if(added.failed())
+    return fail_with(added);
   const bool textured = faces.front().textured;
-  std::vector<long long> face_vertices;
-  for(const I::Face_record& face : faces) {
-    if(face.textured != textured) {
-      const I::Face_record& with = textured ? faces.front() : face;
-      const I::Face_record& without = textured ? face : faces.front();
-      return fail_at(face.line, "the face at line " + std::to_string(with.line) +
-                                    " has texture coordinates but the face at line " +
-                                    std::to_string(without.line) + " has none");
-    }
-    for(std::size_t k = 0; k < face.corners.size(); ++k) {
-      const I::Corner& c = face.corners[k];
-      if(c.vertex >= static_cast<long long>(points.size()))
-        return fail_at(face.line, "vertex index " + std::to_string(c.vertex + 1) +
-                                      " out of range [1, " + std::to_string(points.size()) + "]");
-      if(c.texture >= static_cast<long long>(texture_coordinates.size()))
-        return fail_at(face.line, "texture coordinate index " + std::to_string(c.texture + 1) +
-                                      " out of range [1, " +
-                                      std::to_string(texture_coordinates.size()) + "]");
-    }
-    // a repeated vertex, in O(k log k) for a face of k corners
-    face_vertices.clear();
-    for(const I::Corner& c : face.corners)
-      face_vertices.push_back(c.vertex);
-    std::sort(face_vertices.begin(), face_vertices.end());
-    const auto repeated = std::adjacent_find(face_vertices.begin(), face_vertices.end());
-    if(repeated != face_vertices.end())
-      return fail_at(face.line, "vertex " + std::to_string(*repeated + 1) +
-                                    " appears more than once in the face");
-  }
-
-  // ---- pass 3: build a scratch copy first, so that a refused face leaves `mesh` untouched
-  {
-    PolygonMesh scratch;
-    std::vector<vertex_descriptor> vs;
-    vs.reserve(points.size());
-    for(std::size_t i = 0; i < points.size(); ++i)
-      vs.push_back(add_vertex(scratch));
-    std::vector<vertex_descriptor> corners;
-    for(const I::Face_record& face : faces) {
-      corners.clear();
-      for(const I::Corner& c : face.corners)
-        corners.push_back(vs[static_cast<std::size_t>(c.vertex)]);
-      if(CGAL::Euler::add_face(corners, scratch) == GT::null_face())
-        return fail_at(face.line, "the face cannot be added to the mesh (non-manifold edge or "
-                                  "vertex, or orientation incompatible with its neighbours)");
-    }
-    // add_face() accepts a vertex where several fans of faces meet (each fan ends on the
-    // border there, and the fans are chained through the border halfedges): a manifold vertex
-    // has at most one incoming border halfedge
-    std::unordered_map<vertex_descriptor, std::size_t> border_in;
-    for(auto h : halfedges(scratch))
-      if(is_border(h, scratch))
-        ++border_in[target(h, scratch)];
-    for(std::size_t i = 0; i < vs.size(); ++i) {
-      const auto it = border_in.find(vs[i]);
-      if(it != border_in.end() && it->second > 1)
-        return fail("vertex " + std::to_string(i + 1) +
-                    " is non-manifold: several fans of faces meet there");
-    }
-  }
 
   // ---- pass 4: the real mesh
   VPM vpm = get(CGAL::vertex_point, mesh);
