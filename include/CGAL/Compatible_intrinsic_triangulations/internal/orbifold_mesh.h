@@ -1,0 +1,144 @@
+// Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_MESH_H
+#define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_MESH_H
+
+// The meshes of the orbifold initialization (paper Sec. 7.1): each input mesh copied
+// into a Surface_mesh of doubles, checked to be a closed, connected, genus-0 triangle mesh, with
+// the geometry the other stages read from it (relative face areas, points of faces).
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Compatible_intrinsic_triangulations {
+namespace internal {
+namespace Orbifold {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel EK;
+typedef EK::Point_2 P2;
+typedef EK::Point_3 P3;
+typedef CGAL::Surface_mesh<P3> Smesh;
+typedef boost::graph_traits<Smesh>::vertex_descriptor Sv;
+typedef boost::graph_traits<Smesh>::halfedge_descriptor Sh;
+typedef boost::graph_traits<Smesh>::edge_descriptor Se;
+typedef boost::graph_traits<Smesh>::face_descriptor Sf;
+
+// A mesh copied into a Surface_mesh, vertex i = i-th of vertices(tm), face j = j-th of faces(tm),
+// face corners in Face_location order (source(halfedge(f)), target, target(next)).
+struct Plain_mesh
+{
+  Smesh sm;
+  std::vector<std::array<int, 3>> corners;
+  double diagonal = 1;
+};
+
+template <class TriangleMesh, class VPM>
+std::string copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
+  typedef boost::graph_traits<TriangleMesh> GT;
+  std::unordered_map<typename GT::vertex_descriptor, int> index;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for(auto v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    const P3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    for(int i = 0; i < 3; ++i) {
+      lo[i] = (std::min)(lo[i], q[i]);
+      hi[i] = (std::max)(hi[i], q[i]);
+    }
+    index.emplace(v, int(index.size()));
+    out.sm.add_vertex(q);
+  }
+  double d = 0;
+  for(int i = 0; i < 3; ++i)
+    d += (hi[i] - lo[i]) * (hi[i] - lo[i]);
+  out.diagonal = d > 0 ? std::sqrt(d) : 1.;
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    if(next(next(next(h, tm), tm), tm) != h)
+      return "a face is not a triangle";
+    const std::array<int, 3> c = {index[source(h, tm)], index[target(h, tm)],
+                                  index[target(next(h, tm), tm)]};
+    out.corners.push_back(c);
+    if(out.sm.add_face(Sv(c[0]), Sv(c[1]), Sv(c[2])) == Smesh::null_face())
+      return "the mesh is not an oriented 2-manifold";
+  }
+  if(num_faces(out.sm) == 0)
+    return "the mesh has no face";
+  for(auto h : halfedges(out.sm))
+    if(is_border(h, out.sm))
+      return "the mesh is not closed (it has boundary edges)";
+  for(auto v : vertices(out.sm))
+    if(halfedge(v, out.sm) == Smesh::null_halfedge())
+      return "the mesh has an isolated vertex";
+  // connectivity
+  std::vector<char> seen(num_vertices(out.sm), 0);
+  std::vector<Sv> stack(1, Sv(0));
+  seen[0] = 1;
+  std::size_t reached = 1;
+  while(!stack.empty()) {
+    const Sv v = stack.back();
+    stack.pop_back();
+    for(Sv w : vertices_around_target(halfedge(v, out.sm), out.sm))
+      if(!seen[std::size_t(w)]) {
+        seen[std::size_t(w)] = 1;
+        ++reached;
+        stack.push_back(w);
+      }
+  }
+  if(reached != num_vertices(out.sm))
+    return "the mesh is not connected";
+  const long long euler = (long long)(num_vertices(out.sm)) - (long long)(num_edges(out.sm)) +
+                          (long long)(num_faces(out.sm));
+  if(euler != 2)
+    return "the mesh is not of genus 0 (Euler characteristic " + std::to_string(euler) +
+           ", expected 2)";
+  return std::string();
+}
+
+// The relative areas of the faces of `m` (their sum is 1).
+inline std::vector<double> relative_face_areas(const Plain_mesh& m) {
+  const std::size_t nf = m.corners.size();
+  std::vector<double> area(nf, 0.);
+  double total = 0;
+  for(std::size_t f = 0; f < nf; ++f) {
+    const auto& c = m.corners[f];
+    area[f] = std::sqrt(
+        CGAL::squared_area(m.sm.point(Sv(c[0])), m.sm.point(Sv(c[1])), m.sm.point(Sv(c[2]))));
+    total += area[f];
+  }
+  for(double& a : area)
+    a /= total;
+  return area;
+}
+
+// The point of face f of `m` with barycentric weights w.
+inline P3 point_on(const Plain_mesh& m, int f, const std::array<double, 3>& w) {
+  double x[3] = {0, 0, 0};
+  for(int k = 0; k < 3; ++k) {
+    const P3& p = m.sm.point(Sv(m.corners[std::size_t(f)][std::size_t(k)]));
+    for(int i = 0; i < 3; ++i)
+      x[i] += w[std::size_t(k)] * p[i];
+  }
+  return P3(x[0], x[1], x[2]);
+}
+
+} // namespace Orbifold
+} // namespace internal
+} // namespace Compatible_intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_MESH_H
