@@ -128,7 +128,7 @@ void read_embedding(const Plain_mesh& m,
 // The tiles of the orbifold tiling around the base disk: the disk, its copies rotated about the
 // cone positions (by the cone's order), and their copies (depth 2).
 inline void build_tiles(const Embedding_readout& r, Embedding& e) {
-  const double two_pi = 2 * 3.14159265358979323846;
+  const double two_pi = 2 * CGAL_PI;
   std::vector<Motion> generators;
   for(std::size_t i = 0; i < r.cone_angle.size(); ++i) {
     const int order = int(std::lround(two_pi / r.cone_angle[i]));

@@ -189,7 +189,7 @@ private:
   {
     int E;
     double t0;
-    int begin, end; // range in m_piece_vertices, ordered by growing t
+    int begin, end; // range in m_chord_vertices, ordered by growing t
   };
 
   const Triangulation& input(int side) const { return m_sp[side]->input(); }

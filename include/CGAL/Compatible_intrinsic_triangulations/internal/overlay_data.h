@@ -52,7 +52,7 @@ parameter_near_input_edge(const Triangulation& I, const Surface_point& p, int E)
 
 // barycentric coordinates of p in input face F: exact when p lies in F, else the projection
 // on their common edge of a face point within overlay_near_edge_weight of it
-static bool
+inline bool
 express_in_face(const Triangulation& I, const Surface_point& p, int F, std::array<double, 3>& b) {
   if(point_in_face(I, p, F, b))
     return true;
