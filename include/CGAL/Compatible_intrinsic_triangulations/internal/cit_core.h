@@ -13,6 +13,12 @@
 // Correspondence is maintained incrementally: per model, a hash map id -> vertex and a hash map
 // {id, id} -> edge, updated around every flip, collapse and split, so that "is this edge
 // compatible" and "the partner of this edge" are O(1).
+//
+// This header holds the class: its state, the ids and correspondence maps, flips, state I/O and
+// orientation, and the declarations of the stages. Each stage is defined in a header of its own,
+// included at the end of this one (cit_insertion.h, cit_merge.h, cit_flip_to_compatible.h,
+// cit_flat_polygons.h, cit_patches.h, cit_merge_patterns.h, cit_split_merged_vertices.h,
+// cit_connectivity_flips.h, cit_incremental_moves.h, cit_energy.h).
 
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Initialization_statistics.h>
@@ -416,7 +422,6 @@ public:
   /// the A halfedge from u to v, or null
   int halfedge_between(int side, int u, int v) const;
 
-  /// the groups of candidate halfedges of the first matching pattern (paper Appendix A)
   // the merge patterns of match_patterns(), each true if it matched (groups then filled)
   bool match_hourglass(const Patch& PA, std::vector<std::vector<int>>& groups) const;
   bool
@@ -425,6 +430,7 @@ public:
   bool
   match_reversed_pairs(const Patch& PA, const Patch& PB, std::vector<std::vector<int>>& groups);
   bool match_reflex_edge(const Patch& PA, const Patch& PB, std::vector<std::vector<int>>& groups);
+  /// the groups of candidate halfedges of the first matching pattern (paper Appendix A)
   std::vector<std::vector<int>>
   match_patterns(Patch& PA, Patch& PB, bool vertex_adjacency, int& pattern);
 

@@ -8,6 +8,12 @@
 // Laplacian, line search where a step is feasible when a CIT can be built, first-order
 // fallback at local minima). See the manual for the choices where it departs from the
 // reference implementation.
+//
+// This header holds the class and the run; the member functions of one step
+// (optimizer_step.h), of its trials and line search (optimizer_trials.h), of the
+// preconditioner (optimizer_preconditioner.h), of the history transport (optimizer_transport.h)
+// and of the checkpoint format (optimizer_checkpoint.h) are defined in headers of their own,
+// included at the end of this one.
 
 #include <CGAL/Compatible_intrinsic_triangulations/Optimization_settings.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/checksum.h>

@@ -15,6 +15,12 @@
 //
 // Core invariant: tracing on the input mesh from loc(source(h)) along signpost(h) for
 // length(h) arrives at loc(target(h)).
+//
+// This header holds the class: its state, the accessors and the declarations. The member
+// functions are defined one header per concern, included at the end of this one: the core
+// operations (signpost_geometry.h, signpost_tracing.h, signpost_originality.h, signpost_flips.h,
+// signpost_insertion.h), the operations only the CIT needs (signpost_cit_operations.h), and
+// signpost_correction.h, signpost_validation.h, signpost_state_io.h.
 
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_types.h>
