@@ -81,14 +81,14 @@ int main(int argc, char** argv) {
 
   // B carries a spherical texture atlas, written as an OBJ file with texture coordinates
   auto uv = b.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  std::string error;
+  CIT::Outcome written;
   if(!write_off(out / "A.off", a) || !CIT::compute_spherical_uv_atlas(b, uv) ||
-     !CIT::IO::write_OBJ_with_texture_coordinates((out / "B.obj").string(), b, b.points(), uv, "",
-                                                  "", error) ||
+     !(written = CIT::IO::write_OBJ_with_texture_coordinates((out / "B.obj").string(), b,
+                                                             b.points(), uv, "", "")) ||
      !CIT::IO::write_vertex_images((out / "AtoB.txt").string(), a, b, a_to_b) ||
      !CIT::IO::write_vertex_images((out / "BtoA.txt").string(), b, a, b_to_a))
   {
-    std::cerr << "cannot write the pair " << error << '\n';
+    std::cerr << "cannot write the pair " << written.message << '\n';
     return EXIT_FAILURE;
   }
 

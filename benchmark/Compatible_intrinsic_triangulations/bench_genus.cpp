@@ -84,7 +84,7 @@ std::string run(int genus, int faces, int steps, int threads) {
      << (long long)num_vertices(overlay) - (long long)num_edges(overlay) +
             (long long)num_faces(overlay)
      << ", \"energy_initial\": " << E0 << ", \"energy_final\": " << cit.energy()
-     << ", \"steps\": " << rep.steps << ", \"status\": \"" << CIT::to_string(rep.status)
+     << ", \"steps\": " << rep.steps << ", \"status\": \"" << CIT::to_string(rep.stop_reason)
      << "\", \"step_seconds_median\": " << median(step_seconds)
      << ", \"cit_builds\": " << rep.cit_builds
      << ", \"cit_builds_failed\": " << rep.failed_cit_builds

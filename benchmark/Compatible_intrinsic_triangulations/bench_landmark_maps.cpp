@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     const CIT::IO::Landmark_read_result r = CIT::IO::read_landmarks(base + ".vts", meshes[i]);
-    if(!r.ok) {
+    if(!r.ok()) {
       std::cerr << r.message << "\n";
       return 1;
     }
@@ -196,9 +196,9 @@ int main(int argc, char** argv) {
             get(CGAL::vertex_point, b), std::function<CIT::Orbifold_stage_assessment()>(build));
         std::ostringstream os;
         os << (first ? "\n" : ",\n") << "{\"pair\": \"" << models[i] << "-" << models[j]
-           << "\", \"variant\": \"" << variant << "\", \"ok\": " << (r.ok ? "true" : "false");
+           << "\", \"variant\": \"" << variant << "\", \"ok\": " << (r.ok() ? "true" : "false");
         first = false;
-        if(r.ok) {
+        if(r.ok()) {
           os << ", \"cones\": [";
           for(std::size_t k = 0; k < r.cones.size(); ++k)
             os << (k ? ", " : "") << r.cones[k];

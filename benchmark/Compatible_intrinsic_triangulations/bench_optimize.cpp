@@ -70,7 +70,7 @@ void run(
   os.precision(10);
   os << "{\"case\": \"" << name << "\", \"faces_a\": " << num_faces(a)
      << ", \"faces_b\": " << num_faces(b) << ", \"steps\": " << rep.steps << ", \"status\": \""
-     << CIT::to_string(rep.status) << "\", \"energy_initial\": " << E0
+     << CIT::to_string(rep.stop_reason) << "\", \"energy_initial\": " << E0
      << ", \"energy_final\": " << cit.energy()
      << ", \"step_seconds_median\": " << median(step_seconds)
      << ", \"cit_builds_per_step_median\": " << median(builds)

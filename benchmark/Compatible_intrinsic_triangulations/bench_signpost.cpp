@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   {
     auto img = a.add_property_map<Mesh::Vertex_index, Signpost::Face_location>("v:image").first;
     const auto r = CIT::IO::read_vertex_images(data_dir + "/vase/AtoB.txt", a, b, img);
-    if(!r.ok) {
+    if(!r.ok()) {
       std::cerr << r.message << '\n';
       return EXIT_FAILURE;
     }

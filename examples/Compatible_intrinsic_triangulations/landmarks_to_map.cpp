@@ -60,8 +60,7 @@ int main(int argc, char** argv) {
       CIT::initialize_from_landmarks(cit, a, b, la.indices, lb.indices, a_to_b, b_to_a,
                                      CIT::Orbifold_initialization_options(), init);
   if(!r.ok()) {
-    std::cerr << "no map from the landmarks: " << r.orbifold.message << ' '
-              << CIT::get_error_message(r.cit_status) << ' ' << cit.message() << '\n';
+    std::cerr << "no map from the landmarks: " << r.description() << ' ' << cit.message() << '\n';
     return EXIT_FAILURE;
   }
   std::cout << "cones (positions in the landmark files):";

@@ -59,10 +59,8 @@ int main(int argc, char** argv) {
   const double initial_energy = cit.energy();
   const CIT::Optimization_report report = CIT::optimize(cit, settings);
   std::cout << report.message << '\n';
-  if(report.status != CIT::Optimization_report::MAX_STEPS &&
-     report.status != CIT::Optimization_report::CONVERGED)
-  {
-    std::cerr << "optimization failed: " << CIT::to_string(report.status) << '\n';
+  if(!report.ok() || report.stop_reason == CIT::Optimization_report::CANCELLED) {
+    std::cerr << "optimization failed: " << report.description() << '\n';
     return EXIT_FAILURE;
   }
   if(!(cit.energy() <= initial_energy)) {

@@ -41,12 +41,10 @@ int main(int argc, char** argv) {
   // a vertex on a seam of the atlas has one value per side
   Mesh a, b;
   auto uv_b = b.add_property_map<H, K::Point_2>("h:uv").first;
-  bool b_has_uv = false;
-  std::string error;
-  if(!CGAL::IO::read_polygon_mesh(file_a, a) ||
-     !CIT::IO::read_OBJ_with_texture_coordinates(file_b, b, uv_b, b_has_uv, error) || !b_has_uv)
-  {
-    std::cerr << "cannot read A, or B with texture coordinates " << error << '\n';
+  const CIT::IO::OBJ_read_result read_b =
+      CIT::IO::read_OBJ_with_texture_coordinates(file_b, b, uv_b);
+  if(!CGAL::IO::read_polygon_mesh(file_a, a) || !read_b || !read_b.has_texture_coordinates) {
+    std::cerr << "cannot read A, or B with texture coordinates " << read_b.message << '\n';
     return EXIT_FAILURE;
   }
   auto a_to_b = a.add_property_map<V, Loc>("v:image").first;
@@ -94,11 +92,13 @@ int main(int argc, char** argv) {
   std::error_code copy_error;
   std::filesystem::copy_file(texture, texture_name,
                              std::filesystem::copy_options::overwrite_existing, copy_error);
-  if(copy_error || !CIT::IO::write_MTL("B_on_A.mtl", "B_texture", texture_name, error) ||
-     !CIT::IO::write_OBJ_with_texture_coordinates("B_on_A.obj", overlay, overlay.points(), uv,
-                                                  "B_on_A.mtl", "B_texture", error))
-  {
-    std::cerr << "cannot write the outputs " << copy_error.message() << ' ' << error << '\n';
+  CIT::Outcome written = CIT::IO::write_MTL("B_on_A.mtl", "B_texture", texture_name);
+  if(written)
+    written = CIT::IO::write_OBJ_with_texture_coordinates("B_on_A.obj", overlay, overlay.points(),
+                                                          uv, "B_on_A.mtl", "B_texture");
+  if(copy_error || !written) {
+    std::cerr << "cannot write the outputs " << copy_error.message() << ' ' << written.message
+              << '\n';
     return EXIT_FAILURE;
   }
   std::cout << "wrote B_on_A.obj, B_on_A.mtl and " << texture_name << '\n';

@@ -42,8 +42,8 @@ TEST_CASE("vase: a CIT from the reference's vertex images", "[compatible][data]"
     return;
   auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
   auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), a, b, a_img).ok);
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), b, a, b_img).ok);
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), a, b, a_img).ok());
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), b, a, b_img).ok());
   Cit cit(a, b);
   REQUIRE(cit.error_code() == CIT::OK);
   const CIT::Error_code ec = cit.initialize(a_img, b_img);

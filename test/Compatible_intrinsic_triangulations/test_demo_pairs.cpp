@@ -337,9 +337,9 @@ void check_round_trip(const Mesh& a,
   const CIT::IO::Vertex_image_read_result r2 = CIT::IO::read_vertex_images(fb, b2, a2, rb, no_snap);
   std::error_code ec;
   fs::remove_all(dir, ec);
-  REQUIRE(r1.ok);
-  REQUIRE(r2.ok);
-  CHECK(CIT::IO::check_vertex_pair_consistency(r1, r2).empty());
+  REQUIRE(r1.ok());
+  REQUIRE(r2.ok());
+  CHECK(CIT::IO::check_vertex_pair_consistency(r1, r2).ok());
   check_images(a2, pa, b2, pb, ra);
   check_images(b2, pb, a2, pa, rb);
 }

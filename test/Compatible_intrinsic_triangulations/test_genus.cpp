@@ -197,8 +197,8 @@ void check_pair(int genus, std::size_t faces) {
   const auto r2 = CIT::IO::read_vertex_images(fb, p.b, p.a, rb, no_snap);
   std::error_code ec;
   fs::remove_all(dir, ec);
-  REQUIRE(r1.ok);
-  REQUIRE(r2.ok);
+  REQUIRE(r1.ok());
+  REQUIRE(r2.ok());
   // the same points (an image on an edge may come back in the other face of the edge)
   const auto diagonal = [](const Mesh& m) {
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);

@@ -280,7 +280,7 @@ TEST_CASE("optimizing a generated pair lowers the energy", "[optimization]") {
   const CIT::Optimization_report r = run_optimizer(cit, s, p);
   WARN("genus 1 demo: energy " << E0 << " -> " << cit.energy() << " in " << r.steps << " steps, "
                                << r.cit_builds << " CIT builds, " << r.seconds << " s, status "
-                               << CIT::to_string(r.status));
+                               << CIT::to_string(r.stop_reason));
   REQUIRE(r.steps > 0);
   REQUIRE(cit.energy() < E0);
 }
@@ -740,9 +740,9 @@ TEST_CASE("ten optimizer steps on the vase lower the energy", "[optimization][da
   const CIT::Optimization_report r = run_optimizer(cit, s, p);
   WARN("vase: energy " << E0 << " -> " << cit.energy() << " in " << r.steps << " steps, "
                        << r.cit_builds << " CIT builds, " << r.seconds << " s, status "
-                       << CIT::to_string(r.status) << ", history resets " << r.history_resets);
+                       << CIT::to_string(r.stop_reason) << ", history resets " << r.history_resets);
   REQUIRE(r.steps == 10);
-  REQUIRE(r.status == CIT::Optimization_report::MAX_STEPS);
+  REQUIRE(r.stop_reason == CIT::Optimization_report::MAX_STEPS);
   // the initial map has 10.4458; ten steps take it well below (measured: about 6)
   REQUIRE(cit.energy() < 0.8 * E0);
   std::array<std::vector<Surface_point>, 2> images;
@@ -829,13 +829,14 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     s1.max_steps = 5;
     s1.checkpoint_file = file;
     const CIT::Optimization_report r_first = CIT::optimize(first, s1);
-    REQUIRE(r_first.status != CIT::Optimization_report::CHECKPOINT_FAILED);
+    REQUIRE(r_first.ok());
+    REQUIRE(r_first.stop_reason == CIT::Optimization_report::MAX_STEPS);
     Cit second(p.a, p.b); // not initialized: the checkpoint rebuilds the CIT
     CIT::Optimization_settings s2 = s;
     s2.resume_file = file;
     const CIT::Optimization_report r_second = CIT::optimize(second, s2);
     INFO(r_second.message);
-    REQUIRE(r_second.status != CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r_second.error != CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r_second.rows.size() == r_whole.rows.size());
     for(std::size_t k = 0; k < r_whole.rows.size(); ++k) {
       REQUIRE(r_second.rows[k].energy == Approx(r_whole.rows[k].energy).epsilon(1e-12));
@@ -859,9 +860,22 @@ TEST_CASE("checkpoint and resume continue exactly", "[optimization]") {
     }
     Cit third(p.a, p.b);
     const CIT::Optimization_report r_bad = CIT::optimize(third, s2);
-    REQUIRE(r_bad.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r_bad.error == CIT::ERROR_INVALID_CHECKPOINT);
+    REQUIRE(r_bad.stop_reason == CIT::Optimization_report::STOPPED_BY_ERROR);
     REQUIRE(r_bad.message.find(file) != std::string::npos);
     std::remove(file.c_str());
+    // no CIT to start from, and a checkpoint that cannot be written
+    Cit fourth(p.a, p.b);
+    const CIT::Optimization_report r_none = CIT::optimize(fourth, s);
+    REQUIRE(r_none.error == CIT::ERROR_NOT_COMPATIBLE);
+    REQUIRE(r_none.stop_reason == CIT::Optimization_report::STOPPED_BY_ERROR);
+    REQUIRE(r_none.rows.empty());
+    CIT::Optimization_settings s3 = s1;
+    s3.checkpoint_file = file + ".missing_directory/checkpoint";
+    const CIT::Optimization_report r_unwritable = CIT::optimize(first, s3);
+    REQUIRE(r_unwritable.error == CIT::ERROR_CANNOT_WRITE_FILE);
+    REQUIRE(r_unwritable.stop_reason == CIT::Optimization_report::STOPPED_BY_ERROR);
+    REQUIRE(r_unwritable.message.find(s3.checkpoint_file) != std::string::npos);
   }
 }
 
@@ -876,7 +890,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
   CIT::Optimization_settings s;
   s.max_steps = 3;
   s.checkpoint_file = file;
-  REQUIRE(CIT::optimize(first, s).status == CIT::Optimization_report::MAX_STEPS);
+  REQUIRE(CIT::optimize(first, s).stop_reason == CIT::Optimization_report::MAX_STEPS);
   std::string saved;
   {
     std::ifstream is(file, std::ios::binary);
@@ -898,14 +912,14 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     REQUIRE(c.initialize(p.a_img, p.b_img) == CIT::OK);
     const CIT::Optimization_report r = CIT::optimize(c, resume);
     INFO(r.message);
-    REQUIRE(r.status == CIT::Optimization_report::MAX_STEPS);
+    REQUIRE(r.stop_reason == CIT::Optimization_report::MAX_STEPS);
     REQUIRE(r.steps == 4);
   }
   Cit c(p.a, p.b);
   auto refused = [&](const std::string& why) {
     const CIT::Optimization_report r = CIT::optimize(c, resume);
     INFO(why << ": " << r.message);
-    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r.message.find(file) != std::string::npos);
     return r.message;
   };
@@ -944,7 +958,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     REQUIRE(d.initialize(p.a_img, p.b_img) == CIT::OK);
     const CIT::Optimization_report r = CIT::optimize(d, other);
     INFO(r.message);
-    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r.message.find("armijo, history_size") != std::string::npos);
   }
   // settings that do not change the path are free: threads, the checkpoint interval
@@ -954,7 +968,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     other.checkpoint_interval = 5;
     Cit d(p.a, p.b);
     REQUIRE(d.initialize(p.a_img, p.b_img) == CIT::OK);
-    REQUIRE(CIT::optimize(d, other).status == CIT::Optimization_report::MAX_STEPS);
+    REQUIRE(CIT::optimize(d, other).stop_reason == CIT::Optimization_report::MAX_STEPS);
   }
   // other construction options of the CIT
   {
@@ -964,7 +978,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     REQUIRE(d.initialize(p.a_img, p.b_img, io) == CIT::OK);
     const CIT::Optimization_report r = CIT::optimize(d, resume);
     INFO(r.message);
-    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r.message.find("construction options differ (snap_threshold)") != std::string::npos);
   }
   // other initial images: those after the three steps
@@ -977,7 +991,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     REQUIRE(d.initialize_from_points(moved, CIT::Initialization_options()) == CIT::OK);
     const CIT::Optimization_report r = CIT::optimize(d, resume);
     INFO(r.message);
-    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r.message.find("initial vertex images differ") != std::string::npos);
   }
   // another mesh with the same vertex counts: one vertex of A moved
@@ -989,7 +1003,7 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     Cit d(a2, p.b);
     const CIT::Optimization_report r = CIT::optimize(d, resume);
     INFO(r.message);
-    REQUIRE(r.status == CIT::Optimization_report::RESUME_FAILED);
+    REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r.message.find("the meshes differ") != std::string::npos);
   }
   std::remove(file.c_str());
@@ -1034,7 +1048,7 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
     Cit cit(p.a, p.b);
     REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
     const CIT::Optimization_report r = run_optimizer(cit, s, p);
-    REQUIRE(r.status == CIT::Optimization_report::CONVERGED);
+    REQUIRE(r.stop_reason == CIT::Optimization_report::CONVERGED);
     REQUIRE(r.energy_flips_from_step == 2);
     REQUIRE(r.steps == 4);
     CHECK(r.energy_before_energy_flips == r.rows[2].energy);
@@ -1061,7 +1075,7 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
     Cit cit(p.a, p.b);
     REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
     const CIT::Optimization_report r = run_optimizer(cit, s, p);
-    REQUIRE(r.status == CIT::Optimization_report::CONVERGED);
+    REQUIRE(r.stop_reason == CIT::Optimization_report::CONVERGED);
     REQUIRE(r.steps == 2);
     REQUIRE(r.energy_flips_from_step == -1);
     REQUIRE(cit.statistics().energy_flips == 0);
@@ -1084,7 +1098,7 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
     const CIT::Optimization_report r_second = CIT::optimize(second, s2);
     INFO(r_second.message);
     std::remove(file.c_str());
-    REQUIRE(r_second.status == CIT::Optimization_report::CONVERGED);
+    REQUIRE(r_second.stop_reason == CIT::Optimization_report::CONVERGED);
     REQUIRE(r_second.energy_flips_from_step == 2);
     CHECK(r_second.energy_before_energy_flips == r_whole.energy_before_energy_flips);
     REQUIRE(r_second.rows.size() == r_whole.rows.size());
@@ -1126,7 +1140,7 @@ TEST_CASE("two tessellations of a sphere: the energy goes toward 4", "[optimizat
   st.initial_laplacian_weight = 1;
   const CIT::Optimization_report r = run_optimizer(cit, st, p);
   WARN("sphere tessellations: energy " << E0 << " -> " << cit.energy() << " in " << r.steps
-                                       << " steps (" << CIT::to_string(r.status) << ", "
+                                       << " steps (" << CIT::to_string(r.stop_reason) << ", "
                                        << r.seconds << " s)");
   REQUIRE(cit.energy() < E0);
   REQUIRE(E0 > 4.05);

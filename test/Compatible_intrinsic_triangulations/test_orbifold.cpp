@@ -40,7 +40,7 @@ bool load_shrec(int id, Shrec& s) {
   const CIT::IO::Landmark_read_result r =
       CIT::IO::read_landmarks(shared_data("shrec/" + std::to_string(id) + ".vts"), s.mesh);
   INFO(r.message);
-  REQUIRE(r.ok);
+  REQUIRE(r.ok());
   REQUIRE(r.format == CIT::IO::LANDMARK_FORMAT_SHREC_VTS);
   s.landmarks = r.indices;
   return true;
@@ -76,7 +76,7 @@ TEST_CASE("landmark files: formats and errors", "[orbifold]") {
   const std::size_t nv = num_vertices(m);
   {
     const auto r = CIT::IO::read_landmarks(write_temp("index.txt", "0\n# comment\n\n5\n7\n"), m);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     CHECK(r.format == CIT::IO::LANDMARK_FORMAT_INDEX);
     CHECK(r.indices == std::vector<std::size_t>{0, 5, 7});
   }
@@ -85,13 +85,13 @@ TEST_CASE("landmark files: formats and errors", "[orbifold]") {
     std::ostringstream os;
     os << "3 " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
     const auto r = CIT::IO::read_landmarks(write_temp("ok.vts", os.str()), m);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     CHECK(r.format == CIT::IO::LANDMARK_FORMAT_SHREC_VTS);
     // the same coordinates under index 4: a 1-based file
     std::ostringstream os1;
     os1 << "4 " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
     const auto r1 = CIT::IO::read_landmarks(write_temp("one_based.vts", os1.str()), m);
-    REQUIRE(!r1.ok);
+    REQUIRE(!r1.ok());
     CHECK(r1.message.find("one_based.vts:1:") != std::string::npos);
     CHECK(r1.message.find("0-based") != std::string::npos);
   }
@@ -107,12 +107,13 @@ TEST_CASE("landmark files: formats and errors", "[orbifold]") {
   for(const auto& b : bad) {
     const auto r = CIT::IO::read_landmarks(write_temp(b.first, b.second), m);
     INFO(b.first << ": " << r.message);
-    CHECK(!r.ok);
+    CHECK(!r.ok());
+    CHECK(r.error == CIT::ERROR_INVALID_FILE);
     CHECK(r.message.find(b.first) != std::string::npos);
     if(b.first != "empty.txt")
       CHECK(r.message.find(":2:") + r.message.find(":1:") != 2 * std::string::npos);
   }
-  CHECK(!CIT::IO::read_landmarks("no_such_file.txt", m).ok);
+  CHECK(CIT::IO::read_landmarks("no_such_file.txt", m).error == CIT::ERROR_CANNOT_OPEN_FILE);
   {
     // coordinates that strtod would read as vertex 3's: a hexadecimal float, and bytes after an
     // embedded NUL; both are refused as coordinates, like a non-finite one
@@ -129,12 +130,12 @@ TEST_CASE("landmark files: formats and errors", "[orbifold]") {
         {"nul.vts", "3 " + decimal.str() + std::string(1, '\0') + "junk" + y_z.str()},
         {"inf.vts", "3 inf" + y_z.str()},
     };
-    CHECK(
-        CIT::IO::read_landmarks(write_temp("decimal.vts", "3 " + decimal.str() + y_z.str()), m).ok);
+    CHECK(CIT::IO::read_landmarks(write_temp("decimal.vts", "3 " + decimal.str() + y_z.str()), m)
+              .ok());
     for(const auto& b : bad_coordinates) {
       const auto r = CIT::IO::read_landmarks(write_temp(b.first, b.second), m);
       INFO(b.first << ": " << r.message);
-      CHECK(!r.ok);
+      CHECK(!r.ok());
       CHECK(r.message.find(b.first + ":1: ") != std::string::npos);
       CHECK(r.message.find("is not a finite coordinate") != std::string::npos);
     }
@@ -152,38 +153,37 @@ TEST_CASE("invalid inputs give errors", "[orbifold]") {
     return CIT::compute_orbifold_initial_images(a, b, la, lb, ab, ba, o);
   };
   const CIT::Orbifold_initialization_options o;
-  CHECK(call({0, 1, 2, 3}, {0, 1, 2}, o).status == CIT::ORBIFOLD_INVALID_LANDMARKS);
-  CHECK(call({0, 1}, {0, 1}, o).status == CIT::ORBIFOLD_INVALID_LANDMARKS);
-  CHECK(call({0, 1, 2, 1}, {0, 1, 2, 3}, o).status == CIT::ORBIFOLD_INVALID_LANDMARKS);
-  CHECK(call({0, 1, 2, 100000}, {0, 1, 2, 3}, o).status == CIT::ORBIFOLD_INVALID_LANDMARKS);
+  CHECK(call({0, 1, 2, 3}, {0, 1, 2}, o).error == CIT::ERROR_INVALID_LANDMARKS);
+  CHECK(call({0, 1}, {0, 1}, o).error == CIT::ERROR_INVALID_LANDMARKS);
+  CHECK(call({0, 1, 2, 1}, {0, 1, 2, 3}, o).error == CIT::ERROR_INVALID_LANDMARKS);
+  CHECK(call({0, 1, 2, 100000}, {0, 1, 2, 3}, o).error == CIT::ERROR_INVALID_LANDMARKS);
   CIT::Orbifold_initialization_options bad_cones;
   bad_cones.cones = {0, 1, 2};
-  CHECK(call({0, 5, 10, 20, 30}, {0, 5, 10, 20, 30}, bad_cones).status ==
-        CIT::ORBIFOLD_INVALID_CONES);
+  CHECK(call({0, 5, 10, 20, 30}, {0, 5, 10, 20, 30}, bad_cones).error == CIT::ERROR_INVALID_CONES);
   bad_cones.cones = {0, 1, 2, 2};
-  CHECK(call({0, 5, 10, 20, 30}, {0, 5, 10, 20, 30}, bad_cones).status ==
-        CIT::ORBIFOLD_INVALID_CONES);
+  CHECK(call({0, 5, 10, 20, 30}, {0, 5, 10, 20, 30}, bad_cones).error == CIT::ERROR_INVALID_CONES);
   bad_cones.cones = {0, 1, 2, 7};
-  CHECK(call({0, 5, 10, 20, 30}, {0, 5, 10, 20, 30}, bad_cones).status ==
-        CIT::ORBIFOLD_INVALID_CONES);
+  CHECK(call({0, 5, 10, 20, 30}, {0, 5, 10, 20, 30}, bad_cones).error == CIT::ERROR_INVALID_CONES);
   Mesh torus;
   CIT::make_torus(torus, 1.0, 0.4, 24, 12);
   Image_map tb = torus.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
   const auto r =
       CIT::compute_orbifold_initial_images(torus, b, {0, 5, 10, 20}, {0, 5, 10, 20}, tb, ba, o);
-  CHECK(r.status == CIT::ORBIFOLD_INVALID_MESH);
+  CHECK(r.error == CIT::ERROR_NOT_GENUS_ZERO);
   CHECK(r.message.find("genus 0") != std::string::npos);
   // a correct call on two spheres
   const auto ok = call({0, 1, 2, 3}, {0, 1, 2, 3}, o);
   INFO(ok.message);
-  CHECK(ok.ok);
+  CHECK(ok.ok());
 
   // initialize_from_landmarks: the orbifold errors come through, with no CIT build
   {
     Cit cit(a, b);
     const auto bad = CIT::initialize_from_landmarks(cit, a, b, {0, 1, 2, 1}, {0, 1, 2, 3}, ab, ba);
     CHECK(!bad.ok());
-    CHECK(bad.orbifold.status == CIT::ORBIFOLD_INVALID_LANDMARKS);
+    CHECK(bad.orbifold.error == CIT::ERROR_INVALID_LANDMARKS);
+    CHECK(bad.error == CIT::ERROR_INVALID_LANDMARKS);
+    CHECK(bad.message == bad.orbifold.message);
     CHECK(bad.cit_builds == 0);
     CHECK(bad.cit_status != CIT::OK);
     CHECK(!cit.is_compatible());
@@ -197,6 +197,8 @@ TEST_CASE("invalid inputs give errors", "[orbifold]") {
         CIT::initialize_from_landmarks(cit, a, b, {0, 1, 2, 3}, {0, 1, 2, 3}, ab, ba, o, io);
     INFO(good.orbifold.message << " " << cit.message());
     REQUIRE(good.ok());
+    CHECK(good.message.empty());
+    CHECK(good.cit_status == CIT::OK);
     CHECK(good.cit_builds == 1);
     CHECK(good.reweighting_fallbacks == 0);
     CHECK(good.cone_retries == 0);
@@ -229,7 +231,7 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     const CIT::Orbifold_initialization_result& r = lr.orbifold;
     INFO(pr.first << "-" << pr.second << ": " << r.message);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     if(cones.empty()) {
       CHECK(r.cones_chosen_automatically);
       cones = r.cones;
@@ -263,8 +265,8 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
     // A -> B -> A through the embeddings is the identity away from collapsed regions
     {
       O::Plain_mesh pm[2];
-      REQUIRE(O::copy_mesh(a.mesh, get(CGAL::vertex_point, a.mesh), pm[0]).empty());
-      REQUIRE(O::copy_mesh(b.mesh, get(CGAL::vertex_point, b.mesh), pm[1]).empty());
+      REQUIRE(O::copy_mesh(a.mesh, get(CGAL::vertex_point, a.mesh), pm[0]).ok());
+      REQUIRE(O::copy_mesh(b.mesh, get(CGAL::vertex_point, b.mesh), pm[1]).ok());
       O::Embedding emb[2];
       const Shrec* sh[2] = {&a, &b};
       // the embeddings of the images used (a fallback may have lowered the reweighting target)
@@ -274,7 +276,7 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
         std::vector<int> c;
         for(std::size_t i : r.cones)
           c.push_back(int(sh[s]->landmarks[i]));
-        CIT::Orbifold_initialization_status st;
+        CIT::Error_code st;
         REQUIRE(O::embed(pm[s], c, used, emb[s], st).empty());
       }
       for(int s = 0; s < 2; ++s) {
@@ -360,7 +362,7 @@ TEST_CASE("SHREC stress images: the CIT builds from uneven initializer images",
         a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o, get(CGAL::vertex_point, a.mesh),
         get(CGAL::vertex_point, b.mesh));
     INFO(k.a << "-" << k.b << (k.reweighted ? " reweighted: " : " tutte: ") << r.message);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     Cit cit(a.mesh, b.mesh);
     CIT::Initialization_options io;
     io.fix_anchors = true;
@@ -617,7 +619,7 @@ TEST_CASE("distortion stages: the usable stage of lowest cost is the result",
   };
   // all stages run; stage 2 (cost 3) is kept, written again and offered once more
   CIT::Orbifold_initialization_result r = run();
-  REQUIRE(r.ok);
+  REQUIRE(r.ok());
   CHECK(r.distortion_stages == 4);
   CHECK(r.distortion_stage_kept == 2);
   CHECK(r.distortion_area_weight == 1e-2);
@@ -660,7 +662,7 @@ TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
   Image_map ba = b.mesh.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
   const CIT::Orbifold_initialization_result tutte =
       CIT::compute_orbifold_initial_images(a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o);
-  REQUIRE(tutte.ok);
+  REQUIRE(tutte.ok());
   CHECK(tutte.distortion_iterations == 0);
   CHECK(tutte.embedding_energy == tutte.tutte_energy);
   o.minimize_distortion = true;
@@ -669,7 +671,7 @@ TEST_CASE("SHREC pair: low-distortion embeddings with every landmark matched",
   const CIT::Orbifold_initialization_result r =
       CIT::compute_orbifold_initial_images(a.mesh, b.mesh, a.landmarks, b.landmarks, ab, ba, o);
   INFO(r.message);
-  REQUIRE(r.ok);
+  REQUIRE(r.ok());
   REQUIRE(r.message.empty());
   std::cout << "distortion 384-381: Tutte " << r.tutte_energy[0] << "/" << r.tutte_energy[1]
             << " -> " << r.embedding_energy[0] << "/" << r.embedding_energy[1] << " in "

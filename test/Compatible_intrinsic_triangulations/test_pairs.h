@@ -47,8 +47,8 @@ inline bool load_vase(Pair& p) {
   if(!load_shared_mesh("vase/A-orig-refined.obj", p.a) ||
      !load_shared_mesh("vase/B-orig-refined.obj", p.b))
     return false;
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok);
-  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok);
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), p.a, p.b, p.a_img).ok());
+  REQUIRE(CIT::IO::read_vertex_images(shared_data("vase/BtoA.txt"), p.b, p.a, p.b_img).ok());
   return true;
 }
 

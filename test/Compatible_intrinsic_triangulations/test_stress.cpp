@@ -153,8 +153,8 @@ void stress_pair(const std::string& name, const Pair& original, int runs, Stress
     const CIT::IO::Vertex_image_read_result rb =
         CIT::IO::read_vertex_images(map_ba, q.b, q.a, q.b_img);
     INFO(ra.message << " / " << rb.message);
-    REQUIRE(ra.ok);
-    REQUIRE(rb.ok);
+    REQUIRE(ra.ok());
+    REQUIRE(rb.ok());
     const auto t0 = std::chrono::steady_clock::now();
     Cit cit(q.a, q.b);
     REQUIRE(cit.error_code() == CIT::OK);

@@ -207,15 +207,14 @@ void expect_failure(const std::string& name,
   const std::string path = write_fixture(name, contents);
   Mesh m;
   UV_map uv = fresh_uv(m);
-  bool has_uv = true;
-  std::string error;
-  const bool ok = CITIO::read_OBJ_with_texture_coordinates(path, m, uv, has_uv, error);
-  INFO("file " << name << ", message: " << error);
-  CHECK_FALSE(ok);
-  CHECK_FALSE(has_uv);
+  const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(path, m, uv);
+  INFO("file " << name << ", message: " << read.message);
+  CHECK_FALSE(read.ok());
+  CHECK(read.error == CIT::ERROR_INVALID_FILE);
+  CHECK_FALSE(read.has_texture_coordinates);
   const std::string prefix = line > 0 ? path + ":" + std::to_string(line) + ": " : path + ": ";
-  CHECK(error.rfind(prefix, 0) == 0);
-  CHECK(error.find(fragment) != std::string::npos);
+  CHECK(read.message.rfind(prefix, 0) == 0);
+  CHECK(read.message.find(fragment) != std::string::npos);
   CHECK(m.number_of_vertices() == 0);
   CHECK(m.number_of_faces() == 0);
 }
@@ -236,10 +235,10 @@ TEST_CASE("OBJ round trip with seams is exact", "[texture_io]") {
   REQUIRE(number_of_seam_vertices(m, uv) > 0);
 
   const std::string obj = temp_file("torus_uv.obj");
-  std::string error;
-  REQUIRE(CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "torus_uv.mtl",
-                                                    "checker", error));
-  CHECK(error.empty());
+  const CIT::Outcome written =
+      CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "torus_uv.mtl", "checker");
+  CHECK(written.message.empty());
+  REQUIRE(written);
   const std::string text = read_text(obj);
   CHECK(text.find("mtllib torus_uv.mtl\n") != std::string::npos);
   CHECK(text.find("usemtl checker\n") != std::string::npos);
@@ -260,10 +259,10 @@ TEST_CASE("OBJ round trip with seams is exact", "[texture_io]") {
 
   Mesh r;
   UV_map ruv = fresh_uv(r);
-  bool has_uv = false;
-  REQUIRE(CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv, has_uv, error));
-  CHECK(error.empty());
-  CHECK(has_uv);
+  const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv);
+  INFO(read.message);
+  REQUIRE(read);
+  CHECK(read.has_texture_coordinates);
   REQUIRE(r.number_of_vertices() == m.number_of_vertices());
   REQUIRE(r.number_of_faces() == m.number_of_faces());
   for(std::size_t i = 0; i < m.number_of_vertices(); ++i)
@@ -278,7 +277,7 @@ TEST_CASE("OBJ round trip with seams is exact", "[texture_io]") {
   // writing the read mesh again gives the same v and f lines
   const std::string again = temp_file("torus_uv_again.obj");
   REQUIRE(CITIO::write_OBJ_with_texture_coordinates(again, r, r.points(), ruv, "torus_uv.mtl",
-                                                    "checker", error));
+                                                    "checker"));
   CHECK(read_text(again) == text);
 }
 
@@ -287,17 +286,17 @@ TEST_CASE("OBJ round trip of a per-face atlas on polygons", "[texture_io]") {
   UV_map uv = fresh_uv(m);
   REQUIRE(CIT::compute_per_face_uv_atlas(m, uv));
   const std::string obj = temp_file("cube_uv.obj");
-  std::string error;
-  REQUIRE(CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "", "", error));
+  REQUIRE(CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "", ""));
   const std::string text = read_text(obj);
   CHECK(text.find("mtllib") == std::string::npos);
   CHECK(text.find("usemtl") == std::string::npos);
 
   Mesh r;
   UV_map ruv = fresh_uv(r);
-  bool has_uv = false;
-  REQUIRE(CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv, has_uv, error));
-  CHECK(has_uv);
+  const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv);
+  INFO(read.message);
+  REQUIRE(read);
+  CHECK(read.has_texture_coordinates);
   REQUIRE(r.number_of_faces() == 6);
   for(F f : faces(m))
     CHECK(same_cycle(corners(m, f, uv), corners(r, f, ruv)));
@@ -310,15 +309,14 @@ TEST_CASE("OBJ without texture coordinates", "[texture_io]") {
   SECTION("write_OBJ_polygons + read") {
     Mesh m = quad_cube();
     const std::string obj = temp_file("cube.obj");
-    std::string error;
-    REQUIRE(CITIO::write_OBJ_polygons(obj, m, m.points(), error));
+    REQUIRE(CITIO::write_OBJ_polygons(obj, m, m.points()));
     CHECK(read_text(obj).find("vt") == std::string::npos);
     Mesh r;
     UV_map ruv = fresh_uv(r);
-    bool has_uv = true;
-    REQUIRE(CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv, has_uv, error));
-    CHECK_FALSE(has_uv);
-    CHECK(error.empty());
+    const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv);
+    INFO(read.message);
+    REQUIRE(read);
+    CHECK_FALSE(read.has_texture_coordinates);
     REQUIRE(r.number_of_faces() == 6);
     for(H h : halfedges(r))
       CHECK(get(ruv, h) == sentinel); // untouched
@@ -340,11 +338,10 @@ TEST_CASE("OBJ without texture coordinates", "[texture_io]") {
                          "f 1 2 4\n  f 2 3 4\n\n\tf -2 -4 -1\r\n");
     Mesh r;
     UV_map ruv = fresh_uv(r);
-    bool has_uv = true;
-    std::string error;
-    REQUIRE(CITIO::read_OBJ_with_texture_coordinates(path, r, ruv, has_uv, error));
-    INFO(error);
-    CHECK_FALSE(has_uv);
+    const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(path, r, ruv);
+    INFO(read.message);
+    REQUIRE(read);
+    CHECK_FALSE(read.has_texture_coordinates);
     CHECK(r.number_of_vertices() == 4);
     CHECK(r.number_of_faces() == 4);
     CHECK(CGAL::is_closed(r));
@@ -364,11 +361,10 @@ TEST_CASE("OBJ corner forms and relative indices", "[texture_io]") {
                                  "f 3/3/1 1/1/-1 4/4/1\n");
   Mesh r;
   UV_map ruv = fresh_uv(r);
-  bool has_uv = false;
-  std::string error;
-  REQUIRE(CITIO::read_OBJ_with_texture_coordinates(path, r, ruv, has_uv, error));
-  INFO(error);
-  CHECK(has_uv);
+  const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(path, r, ruv);
+  INFO(read.message);
+  REQUIRE(read);
+  CHECK(read.has_texture_coordinates);
   REQUIRE(r.number_of_faces() == 4);
   for(H h : halfedges(r)) {
     if(is_border(h, r))
@@ -387,9 +383,9 @@ TEST_CASE("OBJ reader: a vertex with different texture coordinates per face", "[
                                                  "f 2/2 3/3 4/4\nf 3/3 1/5 4/4\n");
   Mesh r;
   UV_map ruv = fresh_uv(r);
-  bool has_uv = false;
-  std::string error;
-  REQUIRE(CITIO::read_OBJ_with_texture_coordinates(path, r, ruv, has_uv, error));
+  const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(path, r, ruv);
+  INFO(read.message);
+  REQUIRE(read);
   const auto values = uvs_per_vertex(r, ruv);
   CHECK(values.at(V(0)).size() == 2);
   CHECK(values.at(V(0)).count({0., 0.}) == 1);
@@ -406,12 +402,11 @@ TEST_CASE("OBJ reader errors", "[texture_io][errors]") {
   SECTION("unopenable file") {
     Mesh m;
     UV_map uv = fresh_uv(m);
-    bool has_uv = true;
-    std::string error;
     const std::string path = temp_file("does_not_exist.obj");
-    CHECK_FALSE(CITIO::read_OBJ_with_texture_coordinates(path, m, uv, has_uv, error));
-    CHECK(error == path + ": cannot open file for reading");
-    CHECK_FALSE(has_uv);
+    const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(path, m, uv);
+    CHECK(read.error == CIT::ERROR_CANNOT_OPEN_FILE);
+    CHECK(read.message == path + ": cannot open file for reading");
+    CHECK_FALSE(read.has_texture_coordinates);
   }
   SECTION("bad numbers") {
     expect_failure("bad_v.obj", "v 0 0 0\nv 1 x 0\n", 2, "'x' is not a finite number");
@@ -510,50 +505,72 @@ TEST_CASE("OBJ and MTL writer errors", "[texture_io][errors]") {
   UV_map uv = fresh_uv(m);
   REQUIRE(CIT::compute_per_face_uv_atlas(m, uv));
   std::string error;
+  CIT::Outcome outcome;
   const std::string missing_dir = (temp_dir() / "no_such_dir" / "x.obj").string();
 
-  CHECK_FALSE(
-      CITIO::write_OBJ_with_texture_coordinates(missing_dir, m, m.points(), uv, "", "", error));
+  outcome = CITIO::write_OBJ_with_texture_coordinates(missing_dir, m, m.points(), uv, "", "");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
+  CHECK(outcome.error == CIT::ERROR_CANNOT_WRITE_FILE);
   CHECK(error == missing_dir + ": cannot open file for writing");
-  CHECK_FALSE(CITIO::write_OBJ_polygons(missing_dir, m, m.points(), error));
+  outcome = CITIO::write_OBJ_polygons(missing_dir, m, m.points());
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
+  CHECK(outcome.error == CIT::ERROR_CANNOT_WRITE_FILE);
   CHECK(error == missing_dir + ": cannot open file for writing");
-  CHECK_FALSE(CITIO::write_MTL(missing_dir, "m", "", error));
+  outcome = CITIO::write_MTL(missing_dir, "m", "");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
+  CHECK(outcome.error == CIT::ERROR_CANNOT_WRITE_FILE);
   CHECK(error == missing_dir + ": cannot open file for writing");
 
   const std::string obj = temp_file("names.obj");
-  CHECK_FALSE(
-      CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "a.mtl", "", error));
+  outcome = CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "a.mtl", "");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
+  CHECK(outcome.error == CIT::ERROR_INVALID_OPTION);
   CHECK(error.find("invalid material name") != std::string::npos);
-  CHECK_FALSE(
-      CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "a.mtl", "a b", error));
+  outcome = CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "a.mtl", "a b");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
   CHECK(error.find("invalid material name 'a b'") != std::string::npos);
-  CHECK_FALSE(
-      CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "a b.mtl", "m", error));
+  outcome = CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "a b.mtl", "m");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
   CHECK(error.find("contains whitespace") != std::string::npos);
-  CHECK_FALSE(CITIO::write_MTL(temp_file("x.mtl"), "", "", error));
+  outcome = CITIO::write_MTL(temp_file("x.mtl"), "", "");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
+  CHECK(outcome.error == CIT::ERROR_INVALID_OPTION);
   CHECK(error.find("invalid material name") != std::string::npos);
-  CHECK_FALSE(CITIO::write_MTL(temp_file("x.mtl"), "m", "my texture.png", error));
+  outcome = CITIO::write_MTL(temp_file("x.mtl"), "m", "my texture.png");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
   CHECK(error.find("contains whitespace") != std::string::npos);
   CHECK_FALSE(fs::exists(obj));
 
   // non-finite values
   put(uv, halfedge(*faces(m).begin(), m), P2(std::nan(""), 0.));
-  CHECK_FALSE(CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "", "", error));
+  outcome = CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "", "");
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
+  CHECK(outcome.error == CIT::ERROR_NON_FINITE_POINT);
   CHECK(error == obj + ": face 0 has a non-finite texture coordinate");
   m.point(*vertices(m).begin()) = K::Point_3(0., std::numeric_limits<double>::infinity(), 0.);
-  CHECK_FALSE(CITIO::write_OBJ_polygons(obj, m, m.points(), error));
+  outcome = CITIO::write_OBJ_polygons(obj, m, m.points());
+  CHECK_FALSE(outcome.ok());
+  error = outcome.message;
   CHECK(error == obj + ": vertex 0 has a non-finite coordinate");
   CHECK_FALSE(fs::exists(obj));
 }
 
 TEST_CASE("MTL file", "[texture_io]") {
-  std::string error;
   const std::string mtl = temp_file("checker.mtl");
-  REQUIRE(CITIO::write_MTL(mtl, "checker", "checker.png", error));
+  REQUIRE(CITIO::write_MTL(mtl, "checker", "checker.png"));
   const std::string text = read_text(mtl);
   CHECK(text.find("newmtl checker\n") != std::string::npos);
   CHECK(text.find("map_Kd checker.png\n") != std::string::npos);
-  REQUIRE(CITIO::write_MTL(mtl, "plain", "", error));
+  REQUIRE(CITIO::write_MTL(mtl, "plain", ""));
   CHECK(read_text(mtl).find("map_Kd") == std::string::npos);
 }
 
@@ -732,13 +749,13 @@ TEST_CASE("atlases accept std::array values", "[uv_atlas]") {
   auto uv = m.add_property_map<H, std::array<double, 2>>("h:uv_array").first;
   REQUIRE(CIT::compute_spherical_uv_atlas(m, uv));
   const std::string obj = temp_file("array_uv.obj");
-  std::string error;
-  REQUIRE(CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "", "", error));
+  REQUIRE(CITIO::write_OBJ_with_texture_coordinates(obj, m, m.points(), uv, "", ""));
   Mesh r;
   auto ruv = r.add_property_map<H, std::array<double, 2>>("h:uv_array").first;
-  bool has_uv = false;
-  REQUIRE(CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv, has_uv, error));
-  CHECK(has_uv);
+  const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv);
+  INFO(read.message);
+  REQUIRE(read);
+  CHECK(read.has_texture_coordinates);
   for(F f : faces(r))
     for(H h : halfedges_around_face(halfedge(f, r), r)) {
       // the corner of the same face and vertex in the original mesh

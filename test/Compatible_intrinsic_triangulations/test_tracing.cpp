@@ -88,7 +88,7 @@ TEST_CASE("vase: inserting A's images into B's intrinsic mesh", "[tracing][data]
   auto images = a.add_property_map<Mesh::Vertex_index, Signpost::Face_location>("v:image").first;
   const auto read = CIT::IO::read_vertex_images(shared_data("vase/AtoB.txt"), a, b, images);
   INFO(read.message);
-  REQUIRE(read.ok);
+  REQUIRE(read.ok());
   Signpost t(b);
   REQUIRE(t.error_code() == CIT::OK);
   const double area = t.total_area();

@@ -25,6 +25,7 @@
 
 namespace {
 
+namespace CIT = CGAL::Compatible_intrinsic_triangulations;
 namespace CITIO = CGAL::Compatible_intrinsic_triangulations::IO;
 namespace fs = std::filesystem;
 
@@ -155,8 +156,11 @@ void expect_failure(const std::string& name,
   const std::string file = write_fixture(name, contents);
   const CITIO::Vertex_image_read_result r = CITIO::read_vertex_images(file, m, m, images, options);
   INFO("message: " << r.message);
-  CHECK_FALSE(r.ok);
+  CHECK_FALSE(r.ok());
   CHECK_FALSE(bool(r));
+  // an option out of range, or a file that does not fit the meshes
+  const bool option_error = keyword == "snap threshold" || keyword == "weight sum tolerance";
+  CHECK(r.error == (option_error ? CIT::ERROR_INVALID_OPTION : CIT::ERROR_INVALID_FILE));
   CHECK(r.message.find(name) != std::string::npos);
   if(line > 0)
     CHECK(r.message.find(name + ":" + std::to_string(line) + ":") != std::string::npos);
@@ -252,8 +256,8 @@ TEST_CASE("vase images are read, snapped, consistent and round-trip", "[vertex_i
   const auto ab = CITIO::read_vertex_images(vase.a_to_b, vase.a, vase.b, a_img);
   const auto ba = CITIO::read_vertex_images(vase.b_to_a, vase.b, vase.a, b_img);
   INFO("A->B: " << ab.message << "  B->A: " << ba.message);
-  REQUIRE(ab.ok);
-  REQUIRE(ba.ok);
+  REQUIRE(ab.ok());
+  REQUIRE(ba.ok());
   CHECK(ab.message.empty());
 
   // files: A->B 2538 face points + 6 vertex points, B->A 2570 + 6, no edge points
@@ -273,8 +277,8 @@ TEST_CASE("vase images are read, snapped, consistent and round-trip", "[vertex_i
   const std::pair<std::size_t, std::size_t> p(111, 1899), q(1899, 111);
   CHECK(std::find(ab.vertex_pairs.begin(), ab.vertex_pairs.end(), p) != ab.vertex_pairs.end());
   CHECK(std::find(ba.vertex_pairs.begin(), ba.vertex_pairs.end(), q) != ba.vertex_pairs.end());
-  CHECK(CITIO::check_vertex_pair_consistency(ab, ba).empty());
-  CHECK(CITIO::check_vertex_pair_consistency(ba, ab).empty());
+  CHECK(CITIO::check_vertex_pair_consistency(ab, ba).ok());
+  CHECK(CITIO::check_vertex_pair_consistency(ba, ab).ok());
 
   SECTION("write + read round trip is exact") {
     const std::string fa = (temp_dir() / "vase_AtoB_rt.txt").string();
@@ -286,8 +290,8 @@ TEST_CASE("vase images are read, snapped, consistent and round-trip", "[vertex_i
     const auto ab2 = CITIO::read_vertex_images(fa, vase.a, vase.b, a2);
     const auto ba2 = CITIO::read_vertex_images(fb, vase.b, vase.a, b2);
     INFO(ab2.message << " " << ba2.message);
-    REQUIRE(ab2.ok);
-    REQUIRE(ba2.ok);
+    REQUIRE(ab2.ok());
+    REQUIRE(ba2.ok());
     CHECK(ab2.number_of_snapped_points == 0);
     CHECK(ab2.number_of_vertex_points == ab.number_of_vertex_points);
     CHECK(ab2.number_of_edge_points == ab.number_of_edge_points);
@@ -331,7 +335,7 @@ TEST_CASE("valid octahedron images: vertex, edge and face points", "[vertex_imag
   const std::string file = write_fixture("valid.txt", contents);
   const auto r = CITIO::read_vertex_images(file, m, m, images);
   INFO(r.message);
-  REQUIRE(r.ok);
+  REQUIRE(r.ok());
   REQUIRE(bool(r));
   CHECK(r.message.empty());
   CHECK(r.number_of_vertex_points == 2);
@@ -382,7 +386,7 @@ TEST_CASE("valid octahedron images: vertex, edge and face points", "[vertex_imag
         write_fixture("cyclic.txt", "0 4 0.5\n0 2 0.3\n0 0 0.2\n" + valid_lines_except({0}));
     const auto r2 = CITIO::read_vertex_images(f2, m, m, i2);
     INFO(r2.message);
-    REQUIRE(r2.ok);
+    REQUIRE(r2.ok());
     CHECK(r2.number_of_face_points == 1);
     CHECK(get(i2, vs[0]).first == get(images, vs[2]).first);
     CHECK(get(i2, vs[0]).second == get(images, vs[2]).second);
@@ -394,7 +398,7 @@ TEST_CASE("valid octahedron images: vertex, edge and face points", "[vertex_imag
     Image_map i2 = fresh_map(m, "v:image2");
     const auto r2 = CITIO::read_vertex_images(out, m, m, i2);
     INFO(r2.message);
-    REQUIRE(r2.ok);
+    REQUIRE(r2.ok());
     check_same_images(m, images, i2);
     std::ifstream in(out);
     std::size_t lines = 0;
@@ -414,7 +418,7 @@ TEST_CASE("load-time snapping", "[vertex_images]") {
     Image_map images = fresh_map(m, "v:image");
     const auto r = CITIO::read_vertex_images(file, m, m, images);
     INFO(r.message);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     CHECK(r.number_of_snapped_points == 1);
     CHECK(r.number_of_edge_points == 1);
     CHECK(r.number_of_face_points == 0);
@@ -429,7 +433,7 @@ TEST_CASE("load-time snapping", "[vertex_images]") {
     REQUIRE(CITIO::write_vertex_images(out, m, m, images));
     Image_map i2 = fresh_map(m, "v:image2");
     const auto r2 = CITIO::read_vertex_images(out, m, m, i2);
-    REQUIRE(r2.ok);
+    REQUIRE(r2.ok());
     CHECK(r2.number_of_snapped_points == 0);
     check_same_images(m, images, i2);
   }
@@ -438,7 +442,7 @@ TEST_CASE("load-time snapping", "[vertex_images]") {
     CITIO::Vertex_image_options options;
     options.snap_threshold = 0;
     const auto r = CITIO::read_vertex_images(file, m, m, images, options);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     CHECK(r.number_of_snapped_points == 0);
     CHECK(r.number_of_face_points == 1);
     CHECK(weight_at(m, get(images, vs[0]), 0) == 0.004);
@@ -448,7 +452,7 @@ TEST_CASE("load-time snapping", "[vertex_images]") {
     CITIO::Vertex_image_options options;
     options.snap_threshold = 0.004; // not < 0.004
     const auto r = CITIO::read_vertex_images(file, m, m, images, options);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     CHECK(r.number_of_snapped_points == 0);
   }
   SECTION("a zero weight entry is a face point that gets snapped") {
@@ -456,7 +460,7 @@ TEST_CASE("load-time snapping", "[vertex_images]") {
     const std::string f0 =
         write_fixture("snap_zero.txt", "0 0 0\n0 2 0.5\n0 4 0.5\n" + valid_lines_except({0}));
     const auto r = CITIO::read_vertex_images(f0, m, m, images);
-    REQUIRE(r.ok);
+    REQUIRE(r.ok());
     CHECK(r.number_of_snapped_points == 1);
     CHECK(weight_at(m, get(images, vs[0]), 2) == 0.5);
   }
@@ -470,7 +474,8 @@ TEST_CASE("error: unopenable file", "[vertex_images][errors]") {
   Image_map images = fresh_map(m, "v:image");
   const std::string file = (temp_dir() / "does_not_exist.txt").string();
   const auto r = CITIO::read_vertex_images(file, m, m, images);
-  CHECK_FALSE(r.ok);
+  CHECK_FALSE(r.ok());
+  CHECK(r.error == CIT::ERROR_CANNOT_OPEN_FILE);
   CHECK(r.message.find("does_not_exist.txt") != std::string::npos);
   CHECK(r.message.find("cannot open") != std::string::npos);
 }
@@ -528,7 +533,7 @@ TEST_CASE("error: weights do not sum to 1", "[vertex_images][errors]") {
   Mesh m = octahedron();
   Image_map images = fresh_map(m, "v:image");
   const std::string ok = write_fixture("sum_ok.txt", "0 0 0.5\n0 2 0.5009\n" + rest);
-  CHECK(CITIO::read_vertex_images(ok, m, m, images).ok);
+  CHECK(CITIO::read_vertex_images(ok, m, m, images).ok());
 }
 
 TEST_CASE("error: vertex point weight is not exactly 1", "[vertex_images][errors]") {
@@ -545,7 +550,7 @@ TEST_CASE("error: same src and dst with different weights (repeated dst)",
   Image_map images = fresh_map(m, "v:image");
   const std::string ok = write_fixture("dup_ok.txt", "0 0 0.5\n0 2 0.5\n0 0 5e-1\n" + rest);
   const auto r = CITIO::read_vertex_images(ok, m, m, images);
-  CHECK(r.ok);
+  CHECK(r.ok());
   CHECK(r.number_of_edge_points == 1);
 }
 
@@ -581,7 +586,7 @@ TEST_CASE("error: invalid snap threshold", "[vertex_images][errors]") {
   options.snap_threshold = 0.5; // the range is closed
   Mesh m = octahedron();
   Image_map images = fresh_map(m, "v:image");
-  CHECK(CITIO::read_vertex_images(write_fixture("thr_ok.txt", rest), m, m, images, options).ok);
+  CHECK(CITIO::read_vertex_images(write_fixture("thr_ok.txt", rest), m, m, images, options).ok());
 }
 
 TEST_CASE("error: snapping would produce a vertex point", "[vertex_images][errors]") {
@@ -600,29 +605,28 @@ TEST_CASE("error: an edge point with weight 0 at one end", "[vertex_images][erro
 
 TEST_CASE("vertex pair consistency", "[vertex_images]") {
   CITIO::Vertex_image_read_result ab, ba;
-  ab.ok = ba.ok = true;
   ab.vertex_pairs = {{0, 3}, {2, 5}};
   ba.vertex_pairs = {{3, 0}, {5, 2}};
-  CHECK(CITIO::check_vertex_pair_consistency(ab, ba).empty());
+  CHECK(CITIO::check_vertex_pair_consistency(ab, ba).ok());
 
   ba.vertex_pairs = {{3, 0}, {5, 1}};
-  std::string msg = CITIO::check_vertex_pair_consistency(ab, ba);
+  std::string msg = CITIO::check_vertex_pair_consistency(ab, ba).message;
   INFO(msg);
   CHECK(msg.find("inconsistent") != std::string::npos);
   CHECK(msg.find("vertex 2 to vertex 5") != std::string::npos);
   CHECK(msg.find("to vertex 1") != std::string::npos);
 
   ba.vertex_pairs = {{3, 0}};
-  msg = CITIO::check_vertex_pair_consistency(ab, ba);
+  msg = CITIO::check_vertex_pair_consistency(ab, ba).message;
   CHECK(msg.find("vertex 2 to vertex 5") != std::string::npos);
   CHECK(msg.find("non-vertex") != std::string::npos);
 
   ba.vertex_pairs = {{3, 0}, {5, 2}, {4, 4}}; // extra pair on the B side
-  msg = CITIO::check_vertex_pair_consistency(ab, ba);
+  msg = CITIO::check_vertex_pair_consistency(ab, ba).message;
   CHECK(msg.find("B->A maps vertex 4 to vertex 4") != std::string::npos);
 
-  ba.ok = false;
-  CHECK_FALSE(CITIO::check_vertex_pair_consistency(ab, ba).empty());
+  ba.error = CIT::ERROR_INVALID_FILE;
+  CHECK_FALSE(CITIO::check_vertex_pair_consistency(ab, ba).ok());
 
   SECTION("from files") {
     Mesh m = octahedron();
@@ -633,12 +637,14 @@ TEST_CASE("vertex pair consistency", "[vertex_images]") {
     const std::string f2 = write_fixture("cons_ba.txt", valid_lines_except({}));
     const auto r1 = CITIO::read_vertex_images(f1, m, m, i1);
     const auto r2 = CITIO::read_vertex_images(f2, m, m, i2);
-    REQUIRE(r1.ok);
-    REQUIRE(r2.ok);
-    msg = CITIO::check_vertex_pair_consistency(r1, r2);
+    REQUIRE(r1.ok());
+    REQUIRE(r2.ok());
+    const CIT::Outcome pairs = CITIO::check_vertex_pair_consistency(r1, r2);
+    CHECK(pairs.error == CIT::ERROR_INCONSISTENT_VERTEX_IMAGES);
+    msg = pairs.message;
     CHECK(msg.find("A->B maps vertex 1 to vertex 2, but B->A maps vertex 2 to vertex 2") !=
           std::string::npos);
-    CHECK(CITIO::check_vertex_pair_consistency(r2, r2).empty());
+    CHECK(CITIO::check_vertex_pair_consistency(r2, r2).ok());
   }
 }
 
@@ -646,13 +652,18 @@ TEST_CASE("write_vertex_images failures", "[vertex_images]") {
   Mesh m = octahedron();
   Image_map images = fresh_map(m, "v:image");
   const std::string in = write_fixture("w_in.txt", valid_lines_except({}));
-  REQUIRE(CITIO::read_vertex_images(in, m, m, images).ok);
-  CHECK_FALSE(CITIO::write_vertex_images((temp_dir() / "no_dir" / "x.txt").string(), m, m, images));
+  REQUIRE(CITIO::read_vertex_images(in, m, m, images).ok());
+  const std::string missing = (temp_dir() / "no_dir" / "x.txt").string();
+  const CIT::Outcome unwritable = CITIO::write_vertex_images(missing, m, m, images);
+  CHECK(unwritable.error == CIT::ERROR_CANNOT_WRITE_FILE);
+  CHECK(unwritable.message == missing + ": cannot write the file");
 
   const V v0 = *vertices(m).begin();
   put(images, v0, Loc(Mesh::null_face(), {{1, 0, 0}}));
   const std::string out = (temp_dir() / "w_null.txt").string();
-  CHECK_FALSE(CITIO::write_vertex_images(out, m, m, images));
+  const CIT::Outcome no_face = CITIO::write_vertex_images(out, m, m, images);
+  CHECK(no_face.error == CIT::ERROR_INCONSISTENT_VERTEX_IMAGES);
+  CHECK(no_face.message == out + ": the image of source vertex 0 has no triangle face");
   CHECK_FALSE(fs::exists(out)); // nothing written
 
   put(images, v0, Loc(*faces(m).begin(), {{0, 0, 0}}));
@@ -671,7 +682,7 @@ TEST_CASE("vertex indices follow the vertex iteration order", "[vertex_images]")
       "garbage.txt", "0 0 0.5\n0 2 0.5\n1 1 0.5\n1 3 0.5\n2 2 1\n3 3 1\n4 4 1\n5 5 1\n");
   const auto r = CITIO::read_vertex_images(file, s, t, images);
   INFO(r.message);
-  REQUIRE(r.ok);
+  REQUIRE(r.ok());
   const std::vector<V> sv(vertices(s).begin(), vertices(s).end());
   CHECK(weight_at(t, get(images, sv[0]), 0) == 0.5);
   CHECK(weight_at(t, get(images, sv[0]), 2) == 0.5);
@@ -683,6 +694,6 @@ TEST_CASE("vertex indices follow the vertex iteration order", "[vertex_images]")
   const std::string out = (temp_dir() / "garbage_rt.txt").string();
   REQUIRE(CITIO::write_vertex_images(out, s, t, images));
   Image_map i2 = fresh_map(s, "v:image2");
-  REQUIRE(CITIO::read_vertex_images(out, s, t, i2).ok);
+  REQUIRE(CITIO::read_vertex_images(out, s, t, i2).ok());
   check_same_images(s, images, i2);
 }

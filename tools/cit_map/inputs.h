@@ -48,8 +48,10 @@ inline std::string read_mesh(const std::string& file, Mesh& mesh, bool& has_uv) 
   }
   if(ext == ".obj") {
     UV_map uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:cit_uv").first;
-    std::string error;
-    if(CIT::IO::read_OBJ_with_texture_coordinates(file, mesh, uv, has_uv, error) && has_uv)
+    const CIT::IO::OBJ_read_result read =
+        CIT::IO::read_OBJ_with_texture_coordinates(file, mesh, uv);
+    has_uv = read.has_texture_coordinates;
+    if(read && has_uv)
       return std::string();
     has_uv = false;
     mesh.clear(); // also removes "h:cit_uv"; read again below as any other file
@@ -168,16 +170,16 @@ inline std::string read_images(Pair_run& run) {
   run.a_to_b = a.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_image").first;
   run.b_to_a = b.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_image").first;
   run.read_ab = CIT::IO::read_vertex_images(run.map_ab, a, b, run.a_to_b);
-  if(!run.read_ab.ok)
+  if(!run.read_ab.ok())
     return run.read_ab.message;
   run.input()["map_ab"] = images_to_json(run.map_ab, run.read_ab);
   run.read_ba = CIT::IO::read_vertex_images(run.map_ba, b, a, run.b_to_a);
-  if(!run.read_ba.ok)
+  if(!run.read_ba.ok())
     return run.read_ba.message;
   run.input()["map_ba"] = images_to_json(run.map_ba, run.read_ba);
-  const std::string error = CIT::IO::check_vertex_pair_consistency(run.read_ab, run.read_ba);
-  if(!error.empty())
-    return error + " (A->B: " + run.map_ab + ", B->A: " + run.map_ba + ")";
+  const CIT::Outcome pairs = CIT::IO::check_vertex_pair_consistency(run.read_ab, run.read_ba);
+  if(!pairs)
+    return pairs.message + " (A->B: " + run.map_ab + ", B->A: " + run.map_ba + ")";
   return std::string();
 }
 

@@ -30,7 +30,7 @@ inline Json initialization_to_json(const CIT::Landmark_initialization_result& lr
                                    bool low_distortion) {
   const CIT::Orbifold_initialization_result& r = lr.orbifold;
   Json ij = Json::object();
-  ij["status"] = r.ok ? "ok" : "failed";
+  ij["status"] = r.ok() ? "ok" : "failed";
   ij["message"] = r.message;
   ij["orbifold_type"] = CIT::orbifold_type_name(r.orbifold_type);
   ij["weights"] = oo.weight_type == CGAL::Surface_mesh_parameterization::Mean_value ? "mean_value"
@@ -137,10 +137,10 @@ inline void print_initialization_fallbacks(const std::string& prefix,
 // Reads both landmark files and describes them in input.landmarks.
 inline std::string read_landmark_files(Pair_run& run, Landmarks& la, Landmarks& lb) {
   la = CIT::IO::read_landmarks(run.in.landmarks_a, run.a);
-  if(!la.ok)
+  if(!la.ok())
     return la.message;
   lb = CIT::IO::read_landmarks(run.in.landmarks_b, run.b);
-  if(!lb.ok)
+  if(!lb.ok())
     return lb.message;
   for(std::size_t i = 0; i < la.indices.size() && i < lb.indices.size(); ++i)
     run.landmark_pairs.emplace_back(int(la.indices[i]), int(lb.indices[i]));
@@ -186,7 +186,7 @@ inline std::string initialize_images_from_landmarks(Pair_run& run) {
   const CIT::Orbifold_initialization_result& r = lr.orbifold;
   const bool low_distortion = run.opt.low_distortion_initial_map;
   run.report["initialization"] = initialization_to_json(lr, oo, la, lb, low_distortion);
-  if(!r.ok)
+  if(!r.ok())
     return "orbifold initialization: " + r.message;
   Json& le = run.report["landmark_error"];
   le = Json::object();

@@ -118,13 +118,11 @@ private:
 // input error, no CIT a failure; nothing otherwise.
 inline std::optional<Stop>
 check_optimized(const Pair_run& run, const Cit& cit, const CIT::Optimization_report& r) {
-  if(r.status == CIT::Optimization_report::RESUME_FAILED ||
-     r.status == CIT::Optimization_report::CHECKPOINT_FAILED)
-  {
+  if(r.error == CIT::ERROR_INVALID_CHECKPOINT || r.error == CIT::ERROR_CANNOT_WRITE_FILE) {
     std::cerr << program << ": error: " << run.prefix << r.message << '\n';
     return input_error(r.message);
   }
-  if(r.status == CIT::Optimization_report::NOT_COMPATIBLE || !cit.is_compatible()) {
+  if(r.error == CIT::ERROR_NOT_COMPATIBLE || !cit.is_compatible()) {
     const std::string message = "the optimizer found no valid CIT: " + r.message;
     if(!run.opt.quiet)
       std::cout << run.prefix << "cit_failed: " << message << " -> " << run.report_path.string()
@@ -151,7 +149,7 @@ inline std::optional<Stop> optimize(Pair_run& run, Cit& cit, std::string& summar
   progress.end();
   const double seconds = seconds_since(t);
   run.timing()["optimize"] = seconds;
-  if(r.status == CIT::Optimization_report::CANCELLED && interrupted != 0 && !run.opt.quiet)
+  if(r.stop_reason == CIT::Optimization_report::CANCELLED && interrupted != 0 && !run.opt.quiet)
     std::cerr << program << ": " << run.prefix << "interrupted by " << signal_name(interrupted)
               << " after step " << r.steps << "; writing the outputs\n";
   const double final_energy = cit.energy();
@@ -170,7 +168,7 @@ inline std::optional<Stop> optimize(Pair_run& run, Cit& cit, std::string& summar
   if(!error.empty())
     return input_error(error);
   summary = " -> " + fixed(final_energy, 4) + " (" + std::to_string(r.steps) + " steps, " +
-            CIT::to_string(r.status) + ", " + fixed(seconds, 2) + " s)";
+            optimization_status(r) + ", " + fixed(seconds, 2) + " s)";
   return std::nullopt;
 }
 

@@ -162,12 +162,16 @@ inline bool write_overlay_objs(const fs::path& dir,
                                const Overlay& o,
                                const std::array<Side_texture, 2>& tex,
                                std::string& error) {
+  auto failed = [&error](const CIT::Outcome& written) {
+    error = written.message;
+    return !written;
+  };
   for(int s = 0; s < 2; ++s) {
     const int other = 1 - s;
     const std::string name = "overlay_" + other_on(s);
     const std::string obj = (dir / (name + ".obj")).string();
     if(!tex[other].has_uv) {
-      if(!CIT::IO::write_OBJ_polygons(obj, o.mesh, o.points[s], error))
+      if(failed(CIT::IO::write_OBJ_polygons(obj, o.mesh, o.points[s])))
         return false;
       continue;
     }
@@ -175,12 +179,12 @@ inline bool write_overlay_objs(const fs::path& dir,
     std::string mtl;
     if(!tex[other].image.empty()) {
       mtl = name + ".mtl";
-      if(!CIT::IO::write_MTL((dir / mtl).string(), material, image_reference(tex[other].image, dir),
-                             error))
+      if(failed(CIT::IO::write_MTL((dir / mtl).string(), material,
+                                   image_reference(tex[other].image, dir))))
         return false;
     }
-    if(!CIT::IO::write_OBJ_with_texture_coordinates(obj, o.mesh, o.points[s], o.uv[s], mtl,
-                                                    material, error))
+    if(failed(CIT::IO::write_OBJ_with_texture_coordinates(obj, o.mesh, o.points[s], o.uv[s], mtl,
+                                                          material)))
       return false;
   }
   return true;

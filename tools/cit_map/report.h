@@ -180,13 +180,28 @@ inline Cit_description describe_cit(Pair_run& run, const Cit& cit, CIT::Error_co
   return d;
 }
 
+// the status of an optimization as report.json and the summary line name it: the stop reason,
+// or what failed
+inline const char* optimization_status(const CIT::Optimization_report& r) {
+  switch(r.error) {
+  case CIT::OK:
+    return CIT::to_string(r.stop_reason);
+  case CIT::ERROR_NOT_COMPATIBLE:
+    return "not_compatible";
+  case CIT::ERROR_CANNOT_WRITE_FILE:
+    return "checkpoint_failed";
+  default:
+    return "resume_failed";
+  }
+}
+
 // the section "optimization" of the report; `step_seconds` holds the duration of each step
 inline Json optimization_to_json(const CIT::Optimization_report& r,
                                  const std::vector<double>& step_seconds) {
   Json o = Json::object();
   o["steps"] = r.steps;
-  o["converged"] = r.status == CIT::Optimization_report::CONVERGED;
-  o["status"] = CIT::to_string(r.status);
+  o["converged"] = r.ok() && r.stop_reason == CIT::Optimization_report::CONVERGED;
+  o["status"] = optimization_status(r);
   o["mode_switches"] = r.mode_switches;
   o["cit_builds"] = r.cit_builds;
   o["cit_builds_failed"] = r.failed_cit_builds;

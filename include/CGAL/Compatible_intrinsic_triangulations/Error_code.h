@@ -4,6 +4,9 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_ERROR_CODE_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_ERROR_CODE_H
 
+#include <string>
+#include <utility>
+
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
@@ -40,9 +43,24 @@ enum Error_code {
   ERROR_DEGENERATE_EDGE_LENGTHS,    ///< a face of the input mesh is so nearly flat that its edge
                                     ///< lengths, in double precision, violate the strict
                                     ///< triangle inequality (e.g. self-touching geometry)
-  ERROR_DEGENERATE_INSERTION        ///< a vertex (image) lies so close to an intrinsic vertex or
+  ERROR_DEGENERATE_INSERTION,       ///< a vertex (image) lies so close to an intrinsic vertex or
                                     ///< edge that a new triangle's edge lengths would violate the
                                     ///< strict triangle inequality
+  ERROR_NOT_GENUS_ZERO,             ///< the operation needs genus-0 meshes
+  ERROR_CANNOT_OPEN_FILE,           ///< a file could not be opened for reading
+  ERROR_CANNOT_WRITE_FILE,          ///< a file could not be created or written
+  ERROR_INVALID_FILE,               ///< a file is malformed or does not fit its mesh (the message
+                                    ///< names the file, the line and the reason)
+  ERROR_INVALID_CHECKPOINT,         ///< an optimization checkpoint is corrupt, or does not fit the
+                                    ///< CIT or the settings it is resumed with
+  ERROR_INVALID_LANDMARKS,          ///< landmarks out of range, duplicated, too few, or their
+                                    ///< counts differ between the two meshes
+  ERROR_INVALID_CONES,              ///< the cones given for an orbifold embedding are wrong
+                                    ///< (count, range, duplicates)
+  ERROR_NO_SEAM,                    ///< no disjoint cut paths between the cones were found
+  ERROR_EMBEDDING_FAILED,           ///< the linear solve of an orbifold Tutte embedding failed
+  ERROR_EMBEDDING_FOLDED,           ///< an embedding has more flipped triangles than allowed
+  ERROR_INVALID_OPTION              ///< an option is out of its valid range
 };
 
 /// \ingroup PkgCITRef
@@ -97,9 +115,62 @@ inline const char* get_error_message(Error_code code) {
   case ERROR_DEGENERATE_INSERTION:
     return "A vertex image is so close to another vertex or to an edge that inserting it would "
            "make a degenerate triangle";
+  case ERROR_NOT_GENUS_ZERO:
+    return "The input mesh is not of genus 0";
+  case ERROR_CANNOT_OPEN_FILE:
+    return "A file could not be opened for reading";
+  case ERROR_CANNOT_WRITE_FILE:
+    return "A file could not be written";
+  case ERROR_INVALID_FILE:
+    return "A file is malformed or does not fit its mesh";
+  case ERROR_INVALID_CHECKPOINT:
+    return "The checkpoint is corrupt or does not fit this CIT and these settings";
+  case ERROR_INVALID_LANDMARKS:
+    return "The landmarks are invalid (out of range, duplicated, too few, or unequal counts)";
+  case ERROR_INVALID_CONES:
+    return "The orbifold cones are invalid (count, range or duplicates)";
+  case ERROR_NO_SEAM:
+    return "No disjoint cut paths between the orbifold cones were found";
+  case ERROR_EMBEDDING_FAILED:
+    return "The linear solve of the orbifold Tutte embedding failed";
+  case ERROR_EMBEDDING_FOLDED:
+    return "The orbifold embedding has too many flipped triangles";
+  case ERROR_INVALID_OPTION:
+    return "An option is out of its valid range";
   }
   return "Unknown error";
 }
+
+/// \ingroup PkgCITRef
+/// is the outcome of an operation that can fail: an error code and, on failure, a message with
+/// the details (the file, the line, the mesh concerned). The package's result structs
+/// (`Vertex_image_read_result`, `Landmark_read_result`, `Orbifold_initialization_result`,
+/// `Landmark_initialization_result`, `Optimization_report`) derive from it, and the writing and
+/// reading functions of OBJ files return it.
+struct Outcome
+{
+  /// `OK` on success
+  Error_code error = OK;
+  /// empty on success (except where a result documents otherwise); on failure the details,
+  /// such as `"<file>:<line>: <reason>"`
+  std::string message;
+
+  /// constructs a success.
+  Outcome() = default;
+  /// constructs the outcome `error` with the details `message`.
+  Outcome(Error_code error, std::string message)
+    : error(error)
+    , message(std::move(message)) {}
+
+  /// returns `true` on success.
+  bool ok() const { return error == OK; }
+  /// returns `ok()`.
+  explicit operator bool() const { return ok(); }
+  /// returns `message` if it is not empty, otherwise `get_error_message(error)`.
+  std::string description() const {
+    return message.empty() ? std::string(get_error_message(error)) : message;
+  }
+};
 
 } // namespace Compatible_intrinsic_triangulations
 } // namespace CGAL

@@ -4,6 +4,8 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_OPTIMIZATION_SETTINGS_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_OPTIMIZATION_SETTINGS_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+
 #include <functional>
 #include <limits>
 #include <string>
@@ -115,22 +117,24 @@ struct Optimization_settings
 };
 
 /// \ingroup PkgCITRef
-/// is the outcome of `optimize()`.
-struct Optimization_report
+/// is the outcome of `optimize()`: `error` is `OK` when the run stopped by one of its rules
+/// (`stop_reason`), `ERROR_NOT_COMPATIBLE` if there was no valid CIT to start from,
+/// `ERROR_INVALID_CHECKPOINT` if the checkpoint to resume from could not be read or does not fit,
+/// `ERROR_CANNOT_WRITE_FILE` if a checkpoint could not be written (the steps taken until then are
+/// kept). `message` is a readable summary.
+struct Optimization_report : Outcome
 {
-  /// why the optimization stopped
-  enum Status {
+  /// why a run without error stopped
+  enum Stop_reason {
+    STOPPED_BY_ERROR, ///< the run ended with `error` (or did not start)
     CONVERGED,        ///< neither mode found a step lowering the energy by more than the threshold
     MAX_STEPS,        ///< `Optimization_settings::max_steps` steps were taken
-    CANCELLED,        ///< the callback returned `false`
-    NOT_COMPATIBLE,   ///< there was no valid CIT to start from
-    RESUME_FAILED,    ///< the checkpoint to resume from could not be read or does not fit
-    CHECKPOINT_FAILED ///< a checkpoint could not be written
+    CANCELLED         ///< the callback returned `false`
   };
-  Status status = NOT_COMPATIBLE; ///< why it stopped
-  int steps = 0;                  ///< accepted steps
-  int mode_switches = 0;          ///< switches between second- and first-order mode
-  int cit_builds = 0;             ///< CITs built in total
+  Stop_reason stop_reason = STOPPED_BY_ERROR; ///< why it stopped
+  int steps = 0;                              ///< accepted steps
+  int mode_switches = 0;                      ///< switches between second- and first-order mode
+  int cit_builds = 0;                         ///< CITs built in total
   /// of `cit_builds`: the trials whose CIT could not be built (infeasible steps)
   int failed_cit_builds = 0;
   /// of `cit_builds`: trials whose CIT could not be built from their images but for which the
@@ -159,25 +163,20 @@ struct Optimization_report
   /// NaN if there was no rebuild
   double energy_before_energy_flips = std::numeric_limits<double>::quiet_NaN();
   std::vector<Optimization_step> rows; ///< row 0: initial state, then one per accepted step
-  std::string message;                 ///< a readable summary
 };
 
 /// \ingroup PkgCITRef
-/// returns a readable name of a status.
-inline const char* to_string(Optimization_report::Status s) {
+/// returns a readable name of a stop reason.
+inline const char* to_string(Optimization_report::Stop_reason s) {
   switch(s) {
+  case Optimization_report::STOPPED_BY_ERROR:
+    return "stopped_by_error";
   case Optimization_report::CONVERGED:
     return "converged";
   case Optimization_report::MAX_STEPS:
     return "max_steps";
   case Optimization_report::CANCELLED:
     return "cancelled";
-  case Optimization_report::NOT_COMPATIBLE:
-    return "not_compatible";
-  case Optimization_report::RESUME_FAILED:
-    return "resume_failed";
-  case Optimization_report::CHECKPOINT_FAILED:
-    return "checkpoint_failed";
   }
   return "unknown";
 }

@@ -19,8 +19,10 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
 /// \ingroup PkgCITRef
-/// reports the outcome of `initialize_from_landmarks()`.
-struct Landmark_initialization_result
+/// reports the outcome of `initialize_from_landmarks()`: `error` is the orbifold
+/// initialization's error if no images could be computed, otherwise the outcome of the last CIT
+/// build (`cit_status`).
+struct Landmark_initialization_result : Outcome
 {
   /// the orbifold initialization of the images left in the image maps (the last computed
   /// successfully); with automatic cones it keeps the automatic choice's fields
@@ -43,8 +45,6 @@ struct Landmark_initialization_result
   bool distortion_minimization_abandoned = false;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
-  /// returns `true` if the images were computed and the CIT was built from them
-  bool ok() const { return orbifold.ok && cit_status == OK; }
 };
 
 /// \ingroup PkgCITRef
@@ -127,9 +127,14 @@ initialize_from_landmarks(Cit& cit,
   result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;
   auto finish = [&]() {
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    result.error = result.orbifold.ok() ? result.cit_status : result.orbifold.error;
+    result.message =
+        result.orbifold.ok()
+            ? (result.cit_status == OK ? std::string() : get_error_message(result.cit_status))
+            : result.orbifold.message;
     return result;
   };
-  if(!result.orbifold.ok || built)
+  if(!result.orbifold.ok() || built)
     return finish();
   const Orbifold_initialization_result first = result.orbifold;
   // the cone subsets to try: the first (given or chosen), then, for automatic cones, the others
@@ -154,7 +159,7 @@ initialize_from_landmarks(Cit& cit,
         const Orbifold_initialization_result next = images(o);
         if(j > 0)
           ++result.reweighting_fallbacks;
-        if(!next.ok)
+        if(!next.ok())
           continue; // the maps are unchanged on failure: they keep the last images computed
         result.orbifold = next;
         result.orbifold.cones_chosen_automatically = first.cones_chosen_automatically;
@@ -177,7 +182,7 @@ initialize_from_landmarks(Cit& cit,
     const Orbifold_initialization_result minimized = result.orbifold;
     result =
         initialize_from_landmarks(cit, a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, init);
-    if(!result.orbifold.ok) // the maps keep the last minimized images
+    if(!result.orbifold.ok()) // the maps keep the last minimized images
       result.orbifold = minimized;
     result.distortion_minimization_abandoned = true;
     result.cit_builds += builds;

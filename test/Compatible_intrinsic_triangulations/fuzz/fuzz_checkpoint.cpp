@@ -36,11 +36,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.resume_file = file.path();
   s.max_steps = 0; // only the loading: no step after it
   const CIT::Optimization_report r = CIT::optimize(cit, s);
-  if(r.status == CIT::Optimization_report::RESUME_FAILED) {
+  if(r.error == CIT::ERROR_INVALID_CHECKPOINT) {
     CIT_FUZZ_CHECK(r.message.find(file.path()) != std::string::npos);
   } else {
     // accepted: a valid CIT whose energy is the saved one
-    CIT_FUZZ_CHECK(r.status == CIT::Optimization_report::MAX_STEPS);
+    CIT_FUZZ_CHECK(r.stop_reason == CIT::Optimization_report::MAX_STEPS);
     CIT_FUZZ_CHECK(cit.is_compatible());
     CIT_FUZZ_CHECK(!r.rows.empty() && cit.energy() == r.rows.back().energy);
   }

@@ -33,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const CITIO::Landmark_read_result r =
       CITIO::read_landmarks(file.path(), mesh, coordinate_tolerance);
-  CIT_FUZZ_CHECK(bool(r) == r.ok);
-  if(!r.ok) {
+  CIT_FUZZ_CHECK(bool(r) == r.ok());
+  if(!r.ok()) {
     CIT_FUZZ_CHECK(!r.message.empty());
     return 0;
   }

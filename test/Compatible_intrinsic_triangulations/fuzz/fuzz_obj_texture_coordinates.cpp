@@ -23,6 +23,7 @@
 
 namespace {
 
+namespace CIT = CGAL::Compatible_intrinsic_triangulations;
 namespace CITIO = CGAL::Compatible_intrinsic_triangulations::IO;
 using namespace cit_fuzz;
 
@@ -79,33 +80,34 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   Mesh mesh;
   const UV_map uv = mesh.add_property_map<H, P2>("h:uv", P2(0, 0)).first;
-  bool textured = true;
-  std::string error = "not cleared";
-  const bool ok = CITIO::read_OBJ_with_texture_coordinates(file.path(), mesh, uv, textured, error);
-  if(!ok) {
-    CIT_FUZZ_CHECK(!error.empty());
+  const CITIO::OBJ_read_result read =
+      CITIO::read_OBJ_with_texture_coordinates(file.path(), mesh, uv);
+  const bool textured = read.has_texture_coordinates;
+  if(!read) {
+    CIT_FUZZ_CHECK(!read.message.empty());
+    CIT_FUZZ_CHECK(read.error == CIT::ERROR_INVALID_FILE);
     CIT_FUZZ_CHECK(!textured);
     CIT_FUZZ_CHECK(num_vertices(mesh) == 0 && num_halfedges(mesh) == 0 && num_faces(mesh) == 0);
     return 0;
   }
-  CIT_FUZZ_CHECK(error.empty());
+  CIT_FUZZ_CHECK(read.message.empty());
   CIT_FUZZ_CHECK(num_faces(mesh) > 0);
   // the reader refuses faces that pinch a vertex (two fans around it), which add_face() accepts
   // (regressions/obj_texture_coordinates/non_manifold_vertex_accepted.obj)
   CIT_FUZZ_CHECK(is_valid_but_for_isolated_vertices(mesh));
 
   // round trip through the same file
-  const bool written =
-      textured ? CITIO::write_OBJ_with_texture_coordinates(file.path(), mesh, mesh.points(), uv, "",
-                                                           "", error)
-               : CITIO::write_OBJ_polygons(file.path(), mesh, mesh.points(), error);
-  CIT_FUZZ_CHECK(written);
+  const CIT::Outcome written =
+      textured
+          ? CITIO::write_OBJ_with_texture_coordinates(file.path(), mesh, mesh.points(), uv, "", "")
+          : CITIO::write_OBJ_polygons(file.path(), mesh, mesh.points());
+  CIT_FUZZ_CHECK(written.ok());
   Mesh again;
   const UV_map uv_again = again.add_property_map<H, P2>("h:uv", P2(0, 0)).first;
-  bool textured_again = false;
-  CIT_FUZZ_CHECK(CITIO::read_OBJ_with_texture_coordinates(file.path(), again, uv_again,
-                                                          textured_again, error));
-  CIT_FUZZ_CHECK(textured_again == textured);
+  const CITIO::OBJ_read_result read_again =
+      CITIO::read_OBJ_with_texture_coordinates(file.path(), again, uv_again);
+  CIT_FUZZ_CHECK(read_again.ok());
+  CIT_FUZZ_CHECK(read_again.has_texture_coordinates == textured);
   CIT_FUZZ_CHECK(num_vertices(again) == num_vertices(mesh));
   CIT_FUZZ_CHECK(num_faces(again) == num_faces(mesh));
   for(V v : vertices(mesh))

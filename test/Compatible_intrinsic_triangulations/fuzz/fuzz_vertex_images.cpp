@@ -23,6 +23,7 @@
 
 namespace {
 
+namespace CIT = CGAL::Compatible_intrinsic_triangulations;
 namespace CITIO = CGAL::Compatible_intrinsic_triangulations::IO;
 using namespace cit_fuzz;
 
@@ -40,6 +41,7 @@ struct Fixture
   CITIO::Vertex_image_read_result failed; // a failed read, for check_vertex_pair_consistency()
 
   Fixture() {
+    failed.error = CIT::ERROR_INVALID_FILE;
     images = source.add_property_map<V, Loc>("v:image", sentinel).first;
     images_again = source.add_property_map<V, Loc>("v:image_again", sentinel).first;
   }
@@ -95,12 +97,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const CITIO::Vertex_image_read_result r =
       CITIO::read_vertex_images(file.path(), fx.source, fx.target, fx.images);
-  CIT_FUZZ_CHECK(bool(r) == r.ok);
-  if(!r.ok) {
+  CIT_FUZZ_CHECK(bool(r) == r.ok());
+  if(!r.ok()) {
     CIT_FUZZ_CHECK(!r.message.empty());
     for(V v : vertices(fx.source))
       CIT_FUZZ_CHECK(get(fx.images, v) == sentinel);
-    CIT_FUZZ_CHECK(!CITIO::check_vertex_pair_consistency(r, r).empty());
+    CIT_FUZZ_CHECK(!CITIO::check_vertex_pair_consistency(r, r).ok());
     return 0;
   }
 
@@ -130,7 +132,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   // vertex pairs: consistency with itself is a pure function of the pairs (a -> b needs b -> a)
-  const std::string self = CITIO::check_vertex_pair_consistency(r, r);
+  const CIT::Outcome self = CITIO::check_vertex_pair_consistency(r, r);
   bool involution = true;
   for(const auto& p : r.vertex_pairs) {
     bool back = false;
@@ -138,8 +140,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       back = back || (q.first == p.second && q.second == p.first);
     involution = involution && back;
   }
-  CIT_FUZZ_CHECK(self.empty() == involution);
-  CIT_FUZZ_CHECK(!CITIO::check_vertex_pair_consistency(r, fx.failed).empty());
+  CIT_FUZZ_CHECK(self.ok() == involution);
+  CIT_FUZZ_CHECK(self.ok() || self.error == CIT::ERROR_INCONSISTENT_VERTEX_IMAGES);
+  CIT_FUZZ_CHECK(!CITIO::check_vertex_pair_consistency(r, fx.failed).ok());
 
   // round trip through the same file: write_vertex_images() documents that reading back gives
   // the same locations (exact weights with its default precision of 17 digits)
@@ -147,7 +150,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   CIT_FUZZ_CHECK(CITIO::write_vertex_images(file.path(), fx.source, fx.target, fx.images));
   const CITIO::Vertex_image_read_result again =
       CITIO::read_vertex_images(file.path(), fx.source, fx.target, fx.images_again);
-  CIT_FUZZ_CHECK(again.ok);
+  CIT_FUZZ_CHECK(again.ok());
   for(V v : vertices(fx.source))
     CIT_FUZZ_CHECK(get(fx.images, v) == get(fx.images_again, v));
   CIT_FUZZ_CHECK(again.number_of_vertex_points == r.number_of_vertex_points);

@@ -102,9 +102,9 @@ bool vertex_images_ok(const std::string& name) {
   auto images = source.add_property_map<V, Loc>("v:image").first;
   const auto r =
       CITIO::read_vertex_images(seed_path("vertex_images", name), source, target, images);
-  if(!r.ok)
+  if(!r.ok())
     std::cerr << "vertex_images/" << name << ": " << r.message << '\n';
-  return r.ok;
+  return r.ok();
 }
 
 void vertex_image_seeds(const fs::path& shared) {
@@ -127,7 +127,8 @@ void vertex_image_seeds(const fs::path& shared) {
     const Mesh target = vertex_image_target();
     auto images = source.add_property_map<V, Loc>("v:image").first;
     CIT_FUZZ_CHECK(
-        CITIO::read_vertex_images(seed_path(t, "valid_all_kinds.txt"), source, target, images).ok);
+        CITIO::read_vertex_images(seed_path(t, "valid_all_kinds.txt"), source, target, images)
+            .ok());
     const std::string p = seed_path(t, "written_by_write_vertex_images.txt");
     CIT_FUZZ_CHECK(CITIO::write_vertex_images(p, source, target, images));
     ++seed_count;
@@ -233,9 +234,9 @@ void vertex_image_seeds(const fs::path& shared) {
 
 bool landmarks_ok(const std::string& name, const Mesh& mesh) {
   const auto r = CITIO::read_landmarks(seed_path("landmarks", name), mesh);
-  if(!r.ok)
+  if(!r.ok())
     std::cerr << "landmarks/" << name << ": " << r.message << '\n';
-  return r.ok;
+  return r.ok();
 }
 
 // a SHREC-style .vts line: the index, then the coordinates of vertex `v` with six decimals
@@ -331,13 +332,11 @@ void landmark_seeds(const fs::path& shared) {
 bool obj_ok(const std::string& name) {
   Mesh m;
   auto uv = m.add_property_map<H, P2>("h:uv", P2(0, 0)).first;
-  bool textured = false;
-  std::string error;
-  const bool ok = CITIO::read_OBJ_with_texture_coordinates(
-      seed_path("obj_texture_coordinates", name), m, uv, textured, error);
-  if(!ok)
-    std::cerr << "obj_texture_coordinates/" << name << ": " << error << '\n';
-  return ok;
+  const CITIO::OBJ_read_result read =
+      CITIO::read_OBJ_with_texture_coordinates(seed_path("obj_texture_coordinates", name), m, uv);
+  if(!read)
+    std::cerr << "obj_texture_coordinates/" << name << ": " << read.message << '\n';
+  return read.ok();
 }
 
 void obj_seeds(const fs::path& shared) {
@@ -349,12 +348,11 @@ void obj_seeds(const fs::path& shared) {
     CIT::make_icosphere(m, 0);
     auto uv = m.add_property_map<H, P2>("h:uv", P2(0, 0)).first;
     CIT_FUZZ_CHECK(CIT::compute_spherical_uv_atlas(m, uv).ok);
-    std::string error;
     const std::string p = seed_path(t, "icosphere_spherical_atlas.obj");
     CIT_FUZZ_CHECK(
-        CITIO::write_OBJ_with_texture_coordinates(p, m, m.points(), uv, "a.mtl", "atlas", error));
+        CITIO::write_OBJ_with_texture_coordinates(p, m, m.points(), uv, "a.mtl", "atlas").ok());
     const std::string q = seed_path(t, "icosphere_polygons.obj");
-    CIT_FUZZ_CHECK(CITIO::write_OBJ_polygons(q, m, m.points(), error));
+    CIT_FUZZ_CHECK(CITIO::write_OBJ_polygons(q, m, m.points()).ok());
     seed_count += 2;
     seed_bytes += fs::file_size(p) + fs::file_size(q);
     CIT_FUZZ_CHECK(obj_ok("icosphere_spherical_atlas.obj"));

@@ -44,7 +44,7 @@ std::string checkpoint_after(int steps, const fs::path& scratch) {
   CIT::Optimization_settings s = Checkpoint_fixture::settings();
   s.max_steps = steps;
   s.checkpoint_file = (scratch / "checkpoint.tmp").string();
-  CIT_FUZZ_CHECK(CIT::optimize(cit, s).status == CIT::Optimization_report::MAX_STEPS);
+  CIT_FUZZ_CHECK(CIT::optimize(cit, s).stop_reason == CIT::Optimization_report::MAX_STEPS);
   return read_all(s.checkpoint_file);
 }
 

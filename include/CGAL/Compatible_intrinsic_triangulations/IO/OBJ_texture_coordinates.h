@@ -46,6 +46,17 @@ namespace Compatible_intrinsic_triangulations {
 namespace IO {
 
 /// \ingroup PkgCITIO
+/// reports the outcome of `read_OBJ_with_texture_coordinates()`.
+///
+/// On failure, `error` is `ERROR_CANNOT_OPEN_FILE` or `ERROR_INVALID_FILE`, and `message` is
+/// `"<file>:<line>: <reason>"`, or `"<file>: <reason>"` when no single line is at fault.
+struct OBJ_read_result : Outcome
+{
+  /// `true` if the faces reference texture coordinates (the halfedge map was then written).
+  bool has_texture_coordinates = false;
+};
+
+/// \ingroup PkgCITIO
 /// reads the Wavefront OBJ file `filename` into `mesh`, with its per-corner texture coordinates
 /// if it has any.
 ///
@@ -88,18 +99,14 @@ namespace IO {
 /// \param filename the file to read
 /// \param mesh the mesh the vertices and faces are added to (usually empty)
 /// \param uv receives the texture coordinates of the halfedges of the new faces
-/// \param has_texture_coordinates set to `true` if the faces reference texture coordinates (then
-///        `uv` was written), to `false` otherwise (then `uv` is untouched)
-/// \param error empty on success; otherwise `"<file>:<line>: <reason>"`, or `"<file>: <reason>"`
-///        when no single line is at fault
 ///
-/// \returns `true` on success.
+/// \returns the outcome, with `has_texture_coordinates` set to `true` if the faces reference
+///          texture coordinates (then `uv` was written), to `false` otherwise (then `uv` is
+///          untouched).
 template <class PolygonMesh, class HalfedgeUVMap>
-bool read_OBJ_with_texture_coordinates(const std::string& filename,
-                                       PolygonMesh& mesh,
-                                       HalfedgeUVMap uv,
-                                       bool& has_texture_coordinates,
-                                       std::string& error) {
+OBJ_read_result read_OBJ_with_texture_coordinates(const std::string& filename,
+                                                  PolygonMesh& mesh,
+                                                  HalfedgeUVMap uv) {
   namespace I = internal::obj_texture;
   using GT = boost::graph_traits<PolygonMesh>;
   using vertex_descriptor = typename GT::vertex_descriptor;
@@ -108,20 +115,22 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
   using Point = typename boost::property_traits<VPM>::value_type;
   using UV = typename boost::property_traits<HalfedgeUVMap>::value_type;
 
-  has_texture_coordinates = false;
-  error.clear();
-  auto fail = [&](const std::string& reason) {
-    error = filename + ": " + reason;
-    return false;
+  OBJ_read_result result;
+  auto fail_with = [&](const internal::Line_failure& r) {
+    result.error = ERROR_INVALID_FILE;
+    result.message = r.message(filename);
+    return result;
   };
   auto fail_at = [&](std::size_t line, const std::string& reason) {
-    error = filename + ":" + std::to_string(line) + ": " + reason;
-    return false;
+    return fail_with(internal::Line_failure(line, reason));
   };
 
   std::ifstream in(filename, std::ios::binary);
-  if(!in)
-    return fail("cannot open file for reading");
+  if(!in) {
+    result.error = ERROR_CANNOT_OPEN_FILE;
+    result.message = filename + ": cannot open file for reading";
+    return result;
+  }
 
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<double, 2>> texture_coordinates;
@@ -141,18 +150,18 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
     const std::string& keyword = tokens[0];
 
     if(keyword == "v" || keyword == "vt") {
-      const I::Obj_read_failure r =
+      const internal::Line_failure r =
           I::read_coordinate_line(tokens, line_number, points, texture_coordinates);
       if(r.failed())
-        return fail_at(r.line, r.reason);
+        return fail_with(r);
       continue;
     }
 
     if(keyword == "f") {
-      const I::Obj_read_failure r =
+      const internal::Line_failure r =
           I::read_face_line(tokens, line_number, points.size(), texture_coordinates.size(), faces);
       if(r.failed())
-        return fail_at(r.line, r.reason);
+        return fail_with(r);
       continue;
     }
 
@@ -164,18 +173,16 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
       return fail_at(line_number, "unknown keyword '" + keyword + "'");
   }
   if(in.bad())
-    return fail("read error");
+    return fail_at(0, "read error");
 
-  auto fail_with = [&](const I::Obj_read_failure& r) {
-    return r.line == 0 ? fail(r.reason) : fail_at(r.line, r.reason);
-  };
   // ---- pass 2: index ranges, repeated vertices, consistency of texture coordinates
-  const I::Obj_read_failure checked =
+  const internal::Line_failure checked =
       I::check_faces(points.size(), texture_coordinates.size(), faces);
   if(checked.failed())
     return fail_with(checked);
   // ---- pass 3: a scratch copy first, so that a refused face leaves `mesh` untouched
-  const I::Obj_read_failure added = I::check_faces_can_be_added<PolygonMesh>(points.size(), faces);
+  const internal::Line_failure added =
+      I::check_faces_can_be_added<PolygonMesh>(points.size(), faces);
   if(added.failed())
     return fail_with(added);
   const bool textured = faces.front().textured;
@@ -212,8 +219,8 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
       put(uv, h, I::make_uv<UV>(t[0], t[1]));
     }
   }
-  has_texture_coordinates = textured;
-  return true;
+  result.has_texture_coordinates = textured;
+  return result;
 }
 
 /// \ingroup PkgCITIO
@@ -257,41 +264,37 @@ bool read_OBJ_with_texture_coordinates(const std::string& filename,
 /// \param mtl_filename the material library to reference, or empty for none
 /// \param material_name the material to use (required, without whitespace, if `mtl_filename`
 ///        is not empty)
-/// \param error empty on success; otherwise `"<file>: <reason>"`
 ///
-/// \returns `true` on success; `false` if a name is invalid, a coordinate is not finite or the
-///          file cannot be written.
+/// \returns `OK`, `ERROR_INVALID_OPTION` if a name is invalid, `ERROR_NON_FINITE_POINT` if a
+///          coordinate is not finite, or `ERROR_CANNOT_WRITE_FILE`; the message is
+///          `"<file>: <reason>"`.
 template <class PolygonMesh, class VertexPointMap, class HalfedgeUVMap>
-bool write_OBJ_with_texture_coordinates(const std::string& filename,
-                                        const PolygonMesh& mesh,
-                                        VertexPointMap vpm,
-                                        HalfedgeUVMap uv,
-                                        const std::string& mtl_filename,
-                                        const std::string& material_name,
-                                        std::string& error) {
+Outcome write_OBJ_with_texture_coordinates(const std::string& filename,
+                                           const PolygonMesh& mesh,
+                                           VertexPointMap vpm,
+                                           HalfedgeUVMap uv,
+                                           const std::string& mtl_filename,
+                                           const std::string& material_name) {
   namespace I = internal::obj_texture;
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  error.clear();
 
   std::ostringstream os;
   os.imbue(std::locale::classic());
   os << "# OBJ with per-corner texture coordinates\n";
   if(!mtl_filename.empty()) {
-    if(I::has_space(mtl_filename)) {
-      error = filename + ": the material file name '" + mtl_filename + "' contains whitespace";
-      return false;
-    }
-    if(material_name.empty() || I::has_space(material_name)) {
-      error = filename + ": invalid material name '" + material_name +
-              "' (must be non-empty, without whitespace)";
-      return false;
-    }
+    if(I::has_space(mtl_filename))
+      return Outcome(ERROR_INVALID_OPTION, filename + ": the material file name '" + mtl_filename +
+                                               "' contains whitespace");
+    if(material_name.empty() || I::has_space(material_name))
+      return Outcome(ERROR_INVALID_OPTION, filename + ": invalid material name '" + material_name +
+                                               "' (must be non-empty, without whitespace)");
     os << "mtllib " << mtl_filename << '\n';
   }
 
   std::unordered_map<vertex_descriptor, std::size_t> index;
-  if(!I::write_vertices(os, mesh, vpm, index, filename, error))
-    return false;
+  const Outcome vertices_written = I::write_vertices(os, mesh, vpm, index, filename);
+  if(!vertices_written)
+    return vertices_written;
 
   // texture coordinates, numbered in order of first use
   std::map<std::pair<double, double>, std::size_t> uv_index;
@@ -303,11 +306,10 @@ bool write_OBJ_with_texture_coordinates(const std::string& filename,
     for(auto h : halfedges_around_face(halfedge(f, mesh), mesh)) {
       const auto t = get(uv, h);
       const std::pair<double, double> value(I::uv_component(t, 0), I::uv_component(t, 1));
-      if(!std::isfinite(value.first) || !std::isfinite(value.second)) {
-        error = filename + ": face " + std::to_string(face_position) +
-                " has a non-finite texture coordinate";
-        return false;
-      }
+      if(!std::isfinite(value.first) || !std::isfinite(value.second))
+        return Outcome(ERROR_NON_FINITE_POINT, filename + ": face " +
+                                                   std::to_string(face_position) +
+                                                   " has a non-finite texture coordinate");
       const auto inserted = uv_index.emplace(value, uv_index.size());
       if(inserted.second)
         os << "vt " << I::write_real(value.first) << ' ' << I::write_real(value.second) << '\n';
@@ -325,7 +327,7 @@ bool write_OBJ_with_texture_coordinates(const std::string& filename,
       os << ' ' << (c.first + 1) << '/' << (c.second + 1);
     os << '\n';
   }
-  return I::write_file(filename, os.str(), error);
+  return I::write_file(filename, os.str());
 }
 
 /// \ingroup PkgCITIO
@@ -344,32 +346,29 @@ bool write_OBJ_with_texture_coordinates(const std::string& filename,
 /// \param filename the file to write
 /// \param mesh the mesh
 /// \param vpm the vertex positions
-/// \param error empty on success; otherwise `"<file>: <reason>"`
 ///
-/// \returns `true` on success; `false` if a coordinate is not finite or the file cannot be
-///          written.
+/// \returns `OK`, `ERROR_NON_FINITE_POINT` if a coordinate is not finite, or
+///          `ERROR_CANNOT_WRITE_FILE`; the message is `"<file>: <reason>"`.
 template <class PolygonMesh, class VertexPointMap>
-bool write_OBJ_polygons(const std::string& filename,
-                        const PolygonMesh& mesh,
-                        VertexPointMap vpm,
-                        std::string& error) {
+Outcome
+write_OBJ_polygons(const std::string& filename, const PolygonMesh& mesh, VertexPointMap vpm) {
   namespace I = internal::obj_texture;
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  error.clear();
 
   std::ostringstream os;
   os.imbue(std::locale::classic());
   os << "# OBJ polygons\n";
   std::unordered_map<vertex_descriptor, std::size_t> index;
-  if(!I::write_vertices(os, mesh, vpm, index, filename, error))
-    return false;
+  const Outcome vertices_written = I::write_vertices(os, mesh, vpm, index, filename);
+  if(!vertices_written)
+    return vertices_written;
   for(auto f : faces(mesh)) {
     os << 'f';
     for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
       os << ' ' << (index.at(target(h, mesh)) + 1);
     os << '\n';
   }
-  return I::write_file(filename, os.str(), error);
+  return I::write_file(filename, os.str());
 }
 
 /// \ingroup PkgCITIO
@@ -383,24 +382,19 @@ bool write_OBJ_polygons(const std::string& filename,
 /// \param filename the file to write
 /// \param material_name the name used by `usemtl` in the OBJ file; non-empty, without whitespace
 /// \param texture_image the texture image file, or empty for none; without whitespace
-/// \param error empty on success; otherwise `"<file>: <reason>"`
 ///
-/// \returns `true` on success; `false` if a name is invalid or the file cannot be written.
-inline bool write_MTL(const std::string& filename,
-                      const std::string& material_name,
-                      const std::string& texture_image,
-                      std::string& error) {
+/// \returns `OK`, `ERROR_INVALID_OPTION` if a name is invalid, or `ERROR_CANNOT_WRITE_FILE`; the
+///          message is `"<file>: <reason>"`.
+inline Outcome write_MTL(const std::string& filename,
+                         const std::string& material_name,
+                         const std::string& texture_image) {
   namespace I = internal::obj_texture;
-  error.clear();
-  if(material_name.empty() || I::has_space(material_name)) {
-    error = filename + ": invalid material name '" + material_name +
-            "' (must be non-empty, without whitespace)";
-    return false;
-  }
-  if(I::has_space(texture_image)) {
-    error = filename + ": the texture image name '" + texture_image + "' contains whitespace";
-    return false;
-  }
+  if(material_name.empty() || I::has_space(material_name))
+    return Outcome(ERROR_INVALID_OPTION, filename + ": invalid material name '" + material_name +
+                                             "' (must be non-empty, without whitespace)");
+  if(I::has_space(texture_image))
+    return Outcome(ERROR_INVALID_OPTION, filename + ": the texture image name '" + texture_image +
+                                             "' contains whitespace");
   std::ostringstream os;
   os.imbue(std::locale::classic());
   os << "# MTL material\n"
@@ -412,7 +406,7 @@ inline bool write_MTL(const std::string& filename,
      << "illum 1\n";
   if(!texture_image.empty())
     os << "map_Kd " << texture_image << '\n';
-  return I::write_file(filename, os.str(), error);
+  return I::write_file(filename, os.str());
 }
 
 } // namespace IO

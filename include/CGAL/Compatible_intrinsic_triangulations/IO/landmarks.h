@@ -4,6 +4,7 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_LANDMARKS_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_LANDMARKS_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -19,6 +20,7 @@
 #include <cstddef>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -49,12 +51,11 @@ inline const char* landmark_format_name(Landmark_file_format f) {
 
 /// \ingroup PkgCITIO
 /// reports the outcome of `read_landmarks()`.
-struct Landmark_read_result
+///
+/// On failure, `error` is `ERROR_CANNOT_OPEN_FILE` or `ERROR_INVALID_FILE`, and `message` is
+/// `"<file>:<line>: <reason>"` or `"<file>: <reason>"`.
+struct Landmark_read_result : Outcome
 {
-  /// `true` if the file was read and every line is a valid landmark.
-  bool ok = false;
-  /// empty on success; otherwise `"<file>:<line>: <reason>"` or `"<file>: <reason>"`.
-  std::string message;
   /// the detected layout.
   Landmark_file_format format = LANDMARK_FORMAT_UNKNOWN;
   /// the landmark vertex indices (0-based, in `vertices(mesh)` order), in file order.
@@ -62,9 +63,6 @@ struct Landmark_read_result
   /// largest distance between the coordinates of a `.vts` line and its vertex, relative to the
   /// bounding-box diagonal of the mesh (0 for the index format).
   double max_coordinate_mismatch = 0;
-
-  /// returns `ok`.
-  explicit operator bool() const { return ok; }
 };
 
 /// \ingroup PkgCITIO
@@ -85,9 +83,15 @@ Landmark_read_result read_landmarks(const std::string& filename,
   Landmark_read_result r;
   std::ifstream in(filename);
   if(!in) {
+    r.error = ERROR_CANNOT_OPEN_FILE;
     r.message = filename + ": cannot open file";
     return r;
   }
+  auto invalid = [&r](std::string message) {
+    r.error = ERROR_INVALID_FILE;
+    r.message = std::move(message);
+    return r;
+  };
   std::vector<std::array<double, 3>> pts;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   const auto vpm = get(CGAL::vertex_point, mesh);
@@ -126,33 +130,28 @@ Landmark_read_result read_landmarks(const std::string& filename,
     else if(fields.size() == 4)
       f = LANDMARK_FORMAT_SHREC_VTS;
     else {
-      r.message = where + "expected 'index' or 'index x y z', got " +
-                  std::to_string(fields.size()) + " fields";
-      return r;
+      return invalid(where + "expected 'index' or 'index x y z', got " +
+                     std::to_string(fields.size()) + " fields");
     }
     if(r.format != LANDMARK_FORMAT_UNKNOWN && r.format != f) {
-      r.message = where + "mixed layouts: earlier lines are '" + landmark_format_name(r.format) +
-                  "', this one is '" + landmark_format_name(f) + "'";
-      return r;
+      return invalid(where + "mixed layouts: earlier lines are '" + landmark_format_name(r.format) +
+                     "', this one is '" + landmark_format_name(f) + "'");
     }
     r.format = f;
     std::size_t index = 0;
     const internal::Index_parse parsed = internal::parse_index(fields[0], index);
     if(parsed != internal::Index_parse::OK && parsed != internal::Index_parse::TOO_LARGE) {
-      r.message = where + "'" + fields[0] + "' is not a non-negative vertex index";
-      return r;
+      return invalid(where + "'" + fields[0] + "' is not a non-negative vertex index");
     }
     if(parsed == internal::Index_parse::TOO_LARGE || index >= pts.size()) {
-      r.message = where + "vertex index " + fields[0] + " is out of range (the mesh has " +
-                  std::to_string(pts.size()) + " vertices, indices are 0-based)";
-      return r;
+      return invalid(where + "vertex index " + fields[0] + " is out of range (the mesh has " +
+                     std::to_string(pts.size()) + " vertices, indices are 0-based)");
     }
     if(f == LANDMARK_FORMAT_SHREC_VTS) {
       double x[3];
       for(int i = 0; i < 3; ++i) {
         if(!internal::parse_real(fields[i + 1], x[i]) || !std::isfinite(x[i])) {
-          r.message = where + "'" + fields[i + 1] + "' is not a finite coordinate";
-          return r;
+          return invalid(where + "'" + fields[i + 1] + "' is not a finite coordinate");
         }
       }
       const double d = distance_to(index, x) / (diag > 0 ? diag : 1.);
@@ -162,19 +161,16 @@ Landmark_read_result read_landmarks(const std::string& filename,
           if(other < pts.size() &&
              distance_to(other, x) / (diag > 0 ? diag : 1.) <= coordinate_tolerance)
             hint = " (they match vertex " + std::to_string(other) + ": is the file not 0-based?)";
-        r.message = where + "the coordinates do not match vertex " + std::to_string(index) +
-                    " (distance " + std::to_string(d) + " of the bounding-box diagonal)" + hint;
-        return r;
+        return invalid(where + "the coordinates do not match vertex " + std::to_string(index) +
+                       " (distance " + std::to_string(d) + " of the bounding-box diagonal)" + hint);
       }
       r.max_coordinate_mismatch = (std::max)(r.max_coordinate_mismatch, d);
     }
     r.indices.push_back(index);
   }
   if(r.indices.empty()) {
-    r.message = filename + ": no landmark (the file is empty)";
-    return r;
+    return invalid(filename + ": no landmark (the file is empty)");
   }
-  r.ok = true;
   return r;
 }
 

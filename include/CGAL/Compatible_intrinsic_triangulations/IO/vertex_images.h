@@ -4,6 +4,7 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_VERTEX_IMAGES_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_VERTEX_IMAGES_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -55,13 +56,12 @@ struct Vertex_image_options
 /// counts as an edge point (and as a snapped point). On success,
 /// `number_of_vertex_points + number_of_edge_points + number_of_face_points` equals the number
 /// of source vertices.
-struct Vertex_image_read_result
+///
+/// On failure, `error` is `ERROR_INVALID_OPTION`, `ERROR_CANNOT_OPEN_FILE` or
+/// `ERROR_INVALID_FILE`, and `message` is `"<file>:<line>: <reason>"`, or `"<file>: <reason>"`
+/// when no single line is at fault.
+struct Vertex_image_read_result : Outcome
 {
-  /// `true` if the file was read and every source vertex received a valid image.
-  bool ok = false;
-  /// empty on success; otherwise `"<file>:<line>: <reason>"`, or `"<file>: <reason>"` when no
-  /// single line is at fault.
-  std::string message;
   /// number of images that are vertices of the target mesh.
   std::size_t number_of_vertex_points = 0;
   /// number of images in the interior of a target edge (including snapped face points).
@@ -72,9 +72,6 @@ struct Vertex_image_read_result
   std::size_t number_of_snapped_points = 0;
   /// (source index, target index) for every vertex-to-vertex image, by increasing source index.
   std::vector<std::pair<std::size_t, std::size_t>> vertex_pairs;
-
-  /// returns `ok`.
-  explicit operator bool() const { return ok; }
 };
 
 #ifndef DOXYGEN_RUNNING
@@ -159,26 +156,13 @@ inline std::string line_list(const std::vector<Vertex_image_entry>& entries) {
   return s;
 }
 
-// a failure of one of the passes of read_vertex_images(): its 1-based line (0: no line) and reason
-struct Vertex_image_read_failure
-{
-  std::size_t line = 0;
-  std::string reason;
-  Vertex_image_read_failure() = default;
-  Vertex_image_read_failure(std::size_t line, std::string reason)
-    : line(line)
-    , reason(std::move(reason)) {}
-  bool failed() const { return !reason.empty(); }
-};
-
 // pass 1 of read_vertex_images(): parses the lines of `in` and groups them by source vertex
 // (identical duplicate lines collapse)
-inline Vertex_image_read_failure
-group_vertex_image_lines(std::istream& in,
-                         std::size_t n_src,
-                         std::size_t n_dst,
-                         std::vector<std::vector<Vertex_image_entry>>& groups) {
-  using Read_failure = Vertex_image_read_failure;
+inline Line_failure group_vertex_image_lines(std::istream& in,
+                                             std::size_t n_src,
+                                             std::size_t n_dst,
+                                             std::vector<std::vector<Vertex_image_entry>>& groups) {
+  using Read_failure = Line_failure;
   std::string line;
   std::size_t line_number = 0;
   while(std::getline(in, line)) {
@@ -281,12 +265,12 @@ public:
 
   // the location of source vertex s from its entries `all_entries`; counts the kinds of points
   // and the vertex-to-vertex pairs in `counts`
-  Vertex_image_read_failure locate(std::size_t s,
-                                   std::size_t n_src,
-                                   const std::vector<Vertex_image_entry>& all_entries,
-                                   Location& loc,
-                                   Vertex_image_read_result& counts) const {
-    using Read_failure = Vertex_image_read_failure;
+  Line_failure locate(std::size_t s,
+                      std::size_t n_src,
+                      const std::vector<Vertex_image_entry>& all_entries,
+                      Location& loc,
+                      Vertex_image_read_result& counts) const {
+    using Read_failure = Line_failure;
     if(all_entries.empty())
       return Read_failure(0, "missing source vertex: source vertex " + std::to_string(s) +
                                  " has no image (every source vertex in [0, " +
@@ -485,9 +469,9 @@ private:
 /// \param images receives the image of every vertex of `source`; it is left untouched on failure
 /// \param options the snapping threshold and the weight tolerance
 ///
-/// \returns the result: `ok` and statistics on success, `ok == false` and a message naming the
-///   file, the 1-based line at fault if any, and the reason otherwise. The function never throws
-///   or asserts on bad file contents.
+/// \returns the result: `ok()` and statistics on success; otherwise the error and a message
+///   naming the file, the 1-based line at fault if any, and the reason. The function never
+///   throws or asserts on bad file contents.
 template <class TriangleMesh, class ImageMap>
 Vertex_image_read_result read_vertex_images(const std::string& filename,
                                             const TriangleMesh& source,
@@ -506,24 +490,22 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
   using Entry = internal::Vertex_image_entry;
 
   Vertex_image_read_result result;
-  auto fail = [&](const std::string& reason) {
+  auto fail = [&](Error_code error, const std::string& message) {
     result = Vertex_image_read_result();
-    result.message = filename + ": " + reason;
-    return result;
-  };
-  auto fail_at = [&](std::size_t line, const std::string& reason) {
-    result = Vertex_image_read_result();
-    result.message = filename + ":" + std::to_string(line) + ": " + reason;
+    result.error = error;
+    result.message = message;
     return result;
   };
 
   const double threshold = options.snap_threshold;
   if(!(threshold >= 0. && threshold <= 0.5))
-    return fail("invalid snap threshold " + internal::number_to_string(threshold) +
-                " (valid range [0, 0.5])");
+    return fail(ERROR_INVALID_OPTION, filename + ": invalid snap threshold " +
+                                          internal::number_to_string(threshold) +
+                                          " (valid range [0, 0.5])");
   const double sum_tolerance = options.weight_sum_tolerance;
   if(!(sum_tolerance >= 0. && std::isfinite(sum_tolerance)))
-    return fail("invalid weight sum tolerance " + internal::number_to_string(sum_tolerance));
+    return fail(ERROR_INVALID_OPTION, filename + ": invalid weight sum tolerance " +
+                                          internal::number_to_string(sum_tolerance));
 
   const std::vector<vertex_descriptor> src_vertices = internal::vertex_vector(source);
   const std::vector<vertex_descriptor> dst_vertices = internal::vertex_vector(target);
@@ -532,12 +514,11 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
 
   std::ifstream in(filename);
   if(!in)
-    return fail("cannot open file for reading");
+    return fail(ERROR_CANNOT_OPEN_FILE, filename + ": cannot open file for reading");
 
   // pass 1: parse and group the lines by source vertex
   std::vector<std::vector<Entry>> groups(n_src);
-  internal::Vertex_image_read_failure failure =
-      internal::group_vertex_image_lines(in, n_src, n_dst, groups);
+  internal::Line_failure failure = internal::group_vertex_image_lines(in, n_src, n_dst, groups);
   // pass 2: turn every group into a face location
   std::vector<Location> locations(n_src);
   const internal::Vertex_image_locator<TriangleMesh, Location> locator(target, dst_vertices,
@@ -545,11 +526,11 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
   for(std::size_t s = 0; s < n_src && !failure.failed(); ++s)
     failure = locator.locate(s, n_src, groups[s], locations[s], result);
   if(failure.failed())
-    return failure.line == 0 ? fail(failure.reason) : fail_at(failure.line, failure.reason);
+    return fail(ERROR_INVALID_FILE, failure.message(filename));
 
   for(std::size_t s = 0; s < n_src; ++s)
     put(images, src_vertices[s], locations[s]);
-  result.ok = true;
+  result.error = OK;
   return result;
 }
 
@@ -560,13 +541,15 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
 /// \param a_to_b the result of reading the images of A's vertices on B
 /// \param b_to_a the result of reading the images of B's vertices on A
 ///
-/// \returns an empty string if the pairs are consistent, otherwise a message naming the first
-///   inconsistent pair (pairs of `a_to_b` are checked first). If either read failed, a message
-///   saying so.
-inline std::string check_vertex_pair_consistency(const Vertex_image_read_result& a_to_b,
-                                                 const Vertex_image_read_result& b_to_a) {
-  if(!a_to_b.ok || !b_to_a.ok)
-    return "cannot check vertex pair consistency: a read of vertex images failed";
+/// \returns `OK` if the pairs are consistent, otherwise `ERROR_INCONSISTENT_VERTEX_IMAGES` and a
+///   message naming the first inconsistent pair (pairs of `a_to_b` are checked first). If either
+///   read failed, that read's outcome.
+inline Outcome check_vertex_pair_consistency(const Vertex_image_read_result& a_to_b,
+                                             const Vertex_image_read_result& b_to_a) {
+  if(!a_to_b.ok())
+    return a_to_b;
+  if(!b_to_a.ok())
+    return b_to_a;
 
   using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
   auto check = [](const Pairs& forward, const Pairs& backward, const char* fwd_name,
@@ -592,7 +575,9 @@ inline std::string check_vertex_pair_consistency(const Vertex_image_read_result&
   std::string msg = check(a_to_b.vertex_pairs, b_to_a.vertex_pairs, "A->B", "B->A");
   if(msg.empty())
     msg = check(b_to_a.vertex_pairs, a_to_b.vertex_pairs, "B->A", "A->B");
-  return msg;
+  if(msg.empty())
+    return Outcome();
+  return Outcome(ERROR_INCONSISTENT_VERTEX_IMAGES, msg);
 }
 
 /// \ingroup PkgCITIO
@@ -616,14 +601,16 @@ inline std::string check_vertex_pair_consistency(const Vertex_image_read_result&
 /// \param images the image of every vertex of `source`
 /// \param precision the number of significant digits of the weights
 ///
-/// \returns `false` if the file cannot be written or an image has no face, a non-triangle face,
-///   a non-finite weight or no non-zero weight (nothing is written then); `true` otherwise.
+/// \returns `ERROR_INCONSISTENT_VERTEX_IMAGES` if an image has no face, a non-triangle face, a
+///   non-finite weight or no non-zero weight, `ERROR_CANNOT_WRITE_FILE` if the file cannot be
+///   written (nothing is written then, and the message names the file and the vertex); `OK`
+///   otherwise.
 template <class TriangleMesh, class ImageMap>
-bool write_vertex_images(const std::string& filename,
-                         const TriangleMesh& source,
-                         const TriangleMesh& target,
-                         ImageMap images,
-                         int precision = 17) {
+Outcome write_vertex_images(const std::string& filename,
+                            const TriangleMesh& source,
+                            const TriangleMesh& target,
+                            ImageMap images,
+                            int precision = 17) {
   using GT = boost::graph_traits<TriangleMesh>;
   using vertex_descriptor = typename GT::vertex_descriptor;
 
@@ -637,36 +624,42 @@ bool write_vertex_images(const std::string& filename,
   std::ostringstream os;
   os.imbue(std::locale::classic());
   os.precision(precision);
+  auto bad_image = [&](std::size_t s, const char* why) {
+    return Outcome(ERROR_INCONSISTENT_VERTEX_IMAGES,
+                   filename + ": the image of source vertex " + std::to_string(s) + " " + why);
+  };
   std::array<vertex_descriptor, 3> corners;
   std::size_t s = 0;
   for(vertex_descriptor v : vertices(source)) {
     const auto loc = get(images, v);
     if(loc.first == GT::null_face() || !internal::triangle_corners(loc.first, target, corners))
-      return false;
+      return bad_image(s, "has no triangle face");
     bool written = false;
     for(int k = 0; k < 3; ++k) {
       const double w = CGAL::to_double(loc.second[k]);
       if(!std::isfinite(w))
-        return false;
+        return bad_image(s, "has a non-finite weight");
       if(w == 0.)
         continue;
       const auto it = dst_index.find(corners[k]);
       if(it == dst_index.end())
-        return false;
+        return bad_image(s, "is in a face of another mesh");
       os << s << ' ' << it->second << ' ' << w << '\n';
       written = true;
     }
     if(!written)
-      return false;
+      return bad_image(s, "has no non-zero weight");
     ++s;
   }
 
   std::ofstream out(filename);
+  if(out) {
+    out << os.str();
+    out.flush();
+  }
   if(!out)
-    return false;
-  out << os.str();
-  out.flush();
-  return bool(out);
+    return Outcome(ERROR_CANNOT_WRITE_FILE, filename + ": cannot write the file");
+  return Outcome();
 }
 
 } // namespace IO

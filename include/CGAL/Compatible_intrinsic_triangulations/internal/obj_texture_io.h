@@ -8,6 +8,9 @@
 // the faces read, the checks of the passes of read_OBJ_with_texture_coordinates(), and the
 // writing of vertices and numbers.
 
+#include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
+
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -173,83 +176,63 @@ inline std::string write_real(double x) {
   return os.str();
 }
 
-inline bool
-write_file(const std::string& filename, const std::string& contents, std::string& error) {
+inline Outcome write_file(const std::string& filename, const std::string& contents) {
   std::ofstream out(filename, std::ios::binary);
-  if(!out) {
-    error = filename + ": cannot open file for writing";
-    return false;
-  }
+  if(!out)
+    return Outcome(ERROR_CANNOT_WRITE_FILE, filename + ": cannot open file for writing");
   out << contents;
   out.flush();
-  if(!out) {
-    error = filename + ": write error";
-    return false;
-  }
-  return true;
+  if(!out)
+    return Outcome(ERROR_CANNOT_WRITE_FILE, filename + ": write error");
+  return Outcome();
 }
 
 // Writes the `v` lines of `mesh` into `os` and fills `index` (0-based position in
 // `vertices(mesh)`).
 template <class PolygonMesh, class VertexPointMap>
-bool write_vertices(std::ostream& os,
-                    const PolygonMesh& mesh,
-                    VertexPointMap vpm,
-                    std::unordered_map<typename boost::graph_traits<PolygonMesh>::vertex_descriptor,
-                                       std::size_t>& index,
-                    const std::string& filename,
-                    std::string& error) {
+Outcome
+write_vertices(std::ostream& os,
+               const PolygonMesh& mesh,
+               VertexPointMap vpm,
+               std::unordered_map<typename boost::graph_traits<PolygonMesh>::vertex_descriptor,
+                                  std::size_t>& index,
+               const std::string& filename) {
   std::size_t i = 0;
   for(auto v : vertices(mesh)) {
     const auto& p = get(vpm, v);
     const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) {
-      error = filename + ": vertex " + std::to_string(i) + " has a non-finite coordinate";
-      return false;
-    }
+    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      return Outcome(ERROR_NON_FINITE_POINT,
+                     filename + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
     os << "v " << write_real(c[0]) << ' ' << write_real(c[1]) << ' ' << write_real(c[2]) << '\n';
     index.emplace(v, i++);
   }
-  return true;
+  return Outcome();
 }
 
-// a failure of one of the checks of read_OBJ_with_texture_coordinates(): its 1-based line (0: no
-// line) and reason
-struct Obj_read_failure
-{
-  std::size_t line = 0;
-  std::string reason;
-  Obj_read_failure() = default;
-  Obj_read_failure(std::size_t line, std::string reason)
-    : line(line)
-    , reason(std::move(reason)) {}
-  bool failed() const { return !reason.empty(); }
-};
-
 // a 'v' or 'vt' line (tokens[0] is the keyword): appended to `points` or `texture_coordinates`
-inline Obj_read_failure
-read_coordinate_line(const std::vector<std::string>& tokens,
-                     std::size_t line_number,
-                     std::vector<std::array<double, 3>>& points,
-                     std::vector<std::array<double, 2>>& texture_coordinates) {
+inline Line_failure read_coordinate_line(const std::vector<std::string>& tokens,
+                                         std::size_t line_number,
+                                         std::vector<std::array<double, 3>>& points,
+                                         std::vector<std::array<double, 2>>& texture_coordinates) {
   const std::string& keyword = tokens[0];
   const bool is_vertex = (keyword == "v");
   const std::size_t min_count = is_vertex ? 3 : 1;
   const std::size_t max_count = is_vertex ? 6 : 3;
   const std::size_t count = tokens.size() - 1;
   if(count < min_count)
-    return Obj_read_failure(line_number, "'" + keyword + "' needs at least " +
-                                             std::to_string(min_count) + " coordinate" +
-                                             (min_count > 1 ? "s" : "") + ", found " +
-                                             std::to_string(count));
+    return Line_failure(line_number, "'" + keyword + "' needs at least " +
+                                         std::to_string(min_count) + " coordinate" +
+                                         (min_count > 1 ? "s" : "") + ", found " +
+                                         std::to_string(count));
   if(count > max_count)
-    return Obj_read_failure(line_number, "'" + keyword + "' has " + std::to_string(count) +
-                                             " values (at most " + std::to_string(max_count) + ")");
+    return Line_failure(line_number, "'" + keyword + "' has " + std::to_string(count) +
+                                         " values (at most " + std::to_string(max_count) + ")");
   std::array<double, 3> c{0., 0., 0.};
   for(std::size_t k = 1; k < tokens.size(); ++k) {
     double x = 0;
     if(!parse_real(tokens[k], x))
-      return Obj_read_failure(line_number, "'" + tokens[k] + "' is not a finite number");
+      return Line_failure(line_number, "'" + tokens[k] + "' is not a finite number");
     if(k <= 3)
       c[k - 1] = x;
   }
@@ -257,22 +240,22 @@ read_coordinate_line(const std::vector<std::string>& tokens,
     points.push_back(c);
   else
     texture_coordinates.push_back(std::array<double, 2>{c[0], c[1]});
-  return Obj_read_failure();
+  return Line_failure();
 }
 
 // an 'f' line: its corners (indices resolved against the `defined_points` vertices and the
 // `defined_texture_coordinates` texture coordinates read so far) appended to `faces`
-inline Obj_read_failure read_face_line(const std::vector<std::string>& tokens,
-                                       std::size_t line_number,
-                                       std::size_t defined_points,
-                                       std::size_t defined_texture_coordinates,
-                                       std::vector<Face_record>& faces) {
+inline Line_failure read_face_line(const std::vector<std::string>& tokens,
+                                   std::size_t line_number,
+                                   std::size_t defined_points,
+                                   std::size_t defined_texture_coordinates,
+                                   std::vector<Face_record>& faces) {
   Face_record face;
   face.line = line_number;
   const std::size_t count = tokens.size() - 1;
   if(count < 3)
-    return Obj_read_failure(line_number, "face has " + std::to_string(count) + " corner" +
-                                             (count == 1 ? "" : "s") + " (at least 3 needed)");
+    return Line_failure(line_number, "face has " + std::to_string(count) + " corner" +
+                                         (count == 1 ? "" : "s") + " (at least 3 needed)");
   for(std::size_t k = 1; k < tokens.size(); ++k) {
     const std::string& token = tokens[k];
     // split at '/': i, i/t, i/t/n or i//n
@@ -285,8 +268,8 @@ inline Obj_read_failure read_face_line(const std::vector<std::string>& tokens,
     }
     if(parts.size() > 3 || parts[0].empty() || (parts.size() == 2 && parts[1].empty()) ||
        (parts.size() == 3 && parts[2].empty()))
-      return Obj_read_failure(line_number, "malformed face corner '" + token +
-                                               "' (expected i, i/t, i/t/n or i//n)");
+      return Line_failure(line_number,
+                          "malformed face corner '" + token + "' (expected i, i/t, i/t/n or i//n)");
     const std::size_t defined[2] = {defined_points, defined_texture_coordinates};
     const char* what[3] = {"vertex", "texture coordinate", "normal"};
     long long resolved[2] = {-1, -1};
@@ -296,23 +279,23 @@ inline Obj_read_failure read_face_line(const std::vector<std::string>& tokens,
       long long value = 0;
       bool overflow = false;
       if(!parse_integer(parts[p], value, overflow))
-        return Obj_read_failure(line_number, std::string(what[p]) + " index '" + parts[p] +
-                                                 "' is not an integer");
+        return Line_failure(line_number,
+                            std::string(what[p]) + " index '" + parts[p] + "' is not an integer");
       if(overflow)
-        return Obj_read_failure(line_number,
-                                std::string(what[p]) + " index " + parts[p] + " is out of range");
+        return Line_failure(line_number,
+                            std::string(what[p]) + " index " + parts[p] + " is out of range");
       if(value == 0)
-        return Obj_read_failure(line_number, std::string(what[p]) +
-                                                 " index 0 is invalid (OBJ indices start at 1)");
+        return Line_failure(line_number,
+                            std::string(what[p]) + " index 0 is invalid (OBJ indices start at 1)");
       if(p == 2)
         continue; // normal indices are ignored
       if(value < 0) {
         // compare without negating `value`: -LLONG_MIN overflows
         if(value < -static_cast<long long>(defined[p]))
-          return Obj_read_failure(line_number, "relative " + std::string(what[p]) + " index " +
-                                                   parts[p] + " refers before the first " +
-                                                   what[p] + " (" + std::to_string(defined[p]) +
-                                                   " defined so far)");
+          return Line_failure(line_number, "relative " + std::string(what[p]) + " index " +
+                                               parts[p] + " refers before the first " + what[p] +
+                                               " (" + std::to_string(defined[p]) +
+                                               " defined so far)");
         resolved[p] = static_cast<long long>(defined[p]) + value;
       } else {
         resolved[p] = value - 1; // checked against the final count in pass 2
@@ -322,41 +305,39 @@ inline Obj_read_failure read_face_line(const std::vector<std::string>& tokens,
     if(k == 1)
       face.textured = textured;
     else if(textured != face.textured)
-      return Obj_read_failure(line_number,
-                              "face mixes corners with and without texture coordinates");
+      return Line_failure(line_number, "face mixes corners with and without texture coordinates");
     face.corners.push_back(Corner{resolved[0], resolved[1]});
   }
   faces.push_back(std::move(face));
-  return Obj_read_failure();
+  return Line_failure();
 }
 
 // pass 2: index ranges, repeated vertices, consistency of texture coordinates over the faces
-inline Obj_read_failure check_faces(std::size_t number_of_points,
-                                    std::size_t number_of_texture_coordinates,
-                                    const std::vector<Face_record>& faces) {
+inline Line_failure check_faces(std::size_t number_of_points,
+                                std::size_t number_of_texture_coordinates,
+                                const std::vector<Face_record>& faces) {
   if(faces.empty())
-    return Obj_read_failure(0, "the file has no face");
+    return Line_failure(0, "the file has no face");
   const bool textured = faces.front().textured;
   std::vector<long long> face_vertices;
   for(const Face_record& face : faces) {
     if(face.textured != textured) {
       const Face_record& with = textured ? faces.front() : face;
       const Face_record& without = textured ? face : faces.front();
-      return Obj_read_failure(face.line, "the face at line " + std::to_string(with.line) +
-                                             " has texture coordinates but the face at line " +
-                                             std::to_string(without.line) + " has none");
+      return Line_failure(face.line, "the face at line " + std::to_string(with.line) +
+                                         " has texture coordinates but the face at line " +
+                                         std::to_string(without.line) + " has none");
     }
     for(std::size_t k = 0; k < face.corners.size(); ++k) {
       const Corner& c = face.corners[k];
       if(c.vertex >= static_cast<long long>(number_of_points))
-        return Obj_read_failure(face.line, "vertex index " + std::to_string(c.vertex + 1) +
-                                               " out of range [1, " +
-                                               std::to_string(number_of_points) + "]");
+        return Line_failure(face.line, "vertex index " + std::to_string(c.vertex + 1) +
+                                           " out of range [1, " + std::to_string(number_of_points) +
+                                           "]");
       if(c.texture >= static_cast<long long>(number_of_texture_coordinates))
-        return Obj_read_failure(face.line, "texture coordinate index " +
-                                               std::to_string(c.texture + 1) +
-                                               " out of range [1, " +
-                                               std::to_string(number_of_texture_coordinates) + "]");
+        return Line_failure(face.line, "texture coordinate index " + std::to_string(c.texture + 1) +
+                                           " out of range [1, " +
+                                           std::to_string(number_of_texture_coordinates) + "]");
     }
     // a repeated vertex, in O(k log k) for a face of k corners
     face_vertices.clear();
@@ -365,18 +346,18 @@ inline Obj_read_failure check_faces(std::size_t number_of_points,
     std::sort(face_vertices.begin(), face_vertices.end());
     const auto repeated = std::adjacent_find(face_vertices.begin(), face_vertices.end());
     if(repeated != face_vertices.end())
-      return Obj_read_failure(face.line, "vertex " + std::to_string(*repeated + 1) +
-                                             " appears more than once in the face");
+      return Line_failure(face.line, "vertex " + std::to_string(*repeated + 1) +
+                                         " appears more than once in the face");
   }
 
-  return Obj_read_failure();
+  return Line_failure();
 }
 
 // pass 3: the faces added to a scratch mesh first, so that a refused face leaves the user's mesh
 // untouched
 template <class PolygonMesh>
-Obj_read_failure check_faces_can_be_added(std::size_t number_of_points,
-                                          const std::vector<Face_record>& faces) {
+Line_failure check_faces_can_be_added(std::size_t number_of_points,
+                                      const std::vector<Face_record>& faces) {
   using GT = boost::graph_traits<PolygonMesh>;
   using vertex_descriptor = typename GT::vertex_descriptor;
   PolygonMesh scratch;
@@ -390,9 +371,8 @@ Obj_read_failure check_faces_can_be_added(std::size_t number_of_points,
     for(const Corner& c : face.corners)
       corners.push_back(vs[static_cast<std::size_t>(c.vertex)]);
     if(CGAL::Euler::add_face(corners, scratch) == GT::null_face())
-      return Obj_read_failure(face.line,
-                              "the face cannot be added to the mesh (non-manifold edge or "
-                              "vertex, or orientation incompatible with its neighbours)");
+      return Line_failure(face.line, "the face cannot be added to the mesh (non-manifold edge or "
+                                     "vertex, or orientation incompatible with its neighbours)");
   }
   // add_face() accepts a vertex where several fans of faces meet (each fan ends on the
   // border there, and the fans are chained through the border halfedges): a manifold vertex
@@ -404,10 +384,10 @@ Obj_read_failure check_faces_can_be_added(std::size_t number_of_points,
   for(std::size_t i = 0; i < vs.size(); ++i) {
     const auto it = border_in.find(vs[i]);
     if(it != border_in.end() && it->second > 1)
-      return Obj_read_failure(0, "vertex " + std::to_string(i + 1) +
-                                     " is non-manifold: several fans of faces meet there");
+      return Line_failure(0, "vertex " + std::to_string(i + 1) +
+                                 " is non-manifold: several fans of faces meet there");
   }
-  return Obj_read_failure();
+  return Line_failure();
 }
 
 } // namespace obj_texture

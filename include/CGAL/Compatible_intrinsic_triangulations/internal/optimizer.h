@@ -87,7 +87,8 @@ public:
       std::string error;
       if(m_set.checkpoint_file.empty() || save_checkpoint(m_set.checkpoint_file, st, report, error))
         return true;
-      report.status = Optimization_report::CHECKPOINT_FAILED;
+      report.error = ERROR_CANNOT_WRITE_FILE;
+      report.stop_reason = Optimization_report::STOPPED_BY_ERROR;
       report.message = error;
       return false;
     };
@@ -101,7 +102,7 @@ public:
         }
       }
       if(m_set.max_steps >= 0 && report.steps >= m_set.max_steps) {
-        report.status = Optimization_report::MAX_STEPS;
+        report.stop_reason = Optimization_report::MAX_STEPS;
         break;
       }
       const double E0 = m_cit.energy();
@@ -128,7 +129,7 @@ public:
         r.seconds = seconds_before + elapsed();
         report.rows.push_back(r);
         if(m_set.callback && !m_set.callback(r)) {
-          report.status = Optimization_report::CANCELLED;
+          report.stop_reason = Optimization_report::CANCELLED;
           break;
         }
       }
@@ -139,7 +140,7 @@ public:
       if(successes == 0 && successes_before == 0) {
         if(switch_to_energy_flips(st, report))
           continue;
-        report.status = Optimization_report::CONVERGED;
+        report.stop_reason = Optimization_report::CONVERGED;
         break;
       }
       first_order = !first_order;
@@ -159,7 +160,7 @@ public:
     if(last_checkpoint != report.steps && !checkpoint())
       return report;
     report.seconds = elapsed();
-    report.message = std::string(to_string(report.status)) + " after " +
+    report.message = std::string(to_string(report.stop_reason)) + " after " +
                      std::to_string(report.steps) + " steps, energy " +
                      std::to_string(m_cit.energy());
     return report;
@@ -496,19 +497,20 @@ private:
     if(!m_set.resume_file.empty()) {
       std::string error;
       if(!load_checkpoint(m_set.resume_file, st, report, error)) {
-        report.status = Optimization_report::RESUME_FAILED;
+        report.error = ERROR_INVALID_CHECKPOINT;
         report.message = error;
         return false;
       }
       for(const Optimization_step& r : report.rows)
         if(m_set.callback && !m_set.callback(r)) {
-          report.status = Optimization_report::CANCELLED;
+          report.stop_reason = Optimization_report::CANCELLED;
           report.seconds = elapsed();
           return false;
         }
       return true;
     }
     if(!m_cit.is_compatible()) {
+      report.error = ERROR_NOT_COMPATIBLE;
       report.message = "no valid CIT to optimize";
       return false;
     }
@@ -518,7 +520,7 @@ private:
     row0.energy_flips = m_cit.initialization_options().energy_flip_margin >= 0;
     report.rows.push_back(row0);
     if(m_set.callback && !m_set.callback(row0)) {
-      report.status = Optimization_report::CANCELLED;
+      report.stop_reason = Optimization_report::CANCELLED;
       report.seconds = elapsed();
       return false;
     }

@@ -1,11 +1,6 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-// Part of orbifold_initialization.h, whose options (and result) these functions take: the public
-// header comes first, outside the include guard, so that its types are complete and it includes
-// the orbifold headers in order whichever header is included first.
-#include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
-
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_CONE_CHOICE_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_CONE_CHOICE_H
 
@@ -14,6 +9,7 @@
 // well-spread subsets of tips in seam order), and both meshes embedded with each candidate, the
 // best trial kept and the candidates ranked.
 
+#include <CGAL/Compatible_intrinsic_triangulations/Orbifold_initialization_options.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_maps.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_mesh.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_tutte.h>
@@ -36,10 +32,8 @@ namespace internal {
 namespace Orbifold {
 
 // Sets `status` and `message` to the outcome of a failed stage; returns false.
-inline bool stage_failed(Orbifold_initialization_status s,
-                         const std::string& what,
-                         Orbifold_initialization_status& status,
-                         std::string& message) {
+inline bool
+stage_failed(Error_code s, const std::string& what, Error_code& status, std::string& message) {
   status = s;
   message = what;
   return false;
@@ -50,17 +44,17 @@ inline bool stage_failed(Orbifold_initialization_status s,
 inline bool check_landmarks(const Plain_mesh (&pm)[2],
                             const std::vector<std::size_t>* const (&lm)[2],
                             const Orbifold_initialization_options& options,
-                            Orbifold_initialization_status& status,
+                            Error_code& status,
                             std::string& message) {
   if(lm[0]->size() != lm[1]->size())
-    return stage_failed(ORBIFOLD_INVALID_LANDMARKS,
+    return stage_failed(ERROR_INVALID_LANDMARKS,
                         "the landmark lists differ in length (A: " + std::to_string(lm[0]->size()) +
                             ", B: " + std::to_string(lm[1]->size()) + ")",
                         status, message);
   const std::size_t k = number_of_orbifold_cones(options.orbifold_type);
   const std::size_t n = lm[0]->size();
   if(n < 3 || n < k)
-    return stage_failed(ORBIFOLD_INVALID_LANDMARKS,
+    return stage_failed(ERROR_INVALID_LANDMARKS,
                         "too few landmarks: " + std::to_string(n) + " (the " +
                             orbifold_type_name(options.orbifold_type) +
                             " orbifold needs at least " +
@@ -72,14 +66,14 @@ inline bool check_landmarks(const Plain_mesh (&pm)[2],
     for(std::size_t i = 0; i < n; ++i) {
       const std::size_t v = (*lm[s])[i];
       if(v >= num_vertices(pm[s].sm))
-        return stage_failed(ORBIFOLD_INVALID_LANDMARKS,
+        return stage_failed(ERROR_INVALID_LANDMARKS,
                             std::string("landmark ") + std::to_string(i) + " of " + side +
                                 ": vertex " + std::to_string(v) + " is out of range (" +
                                 std::to_string(num_vertices(pm[s].sm)) + " vertices)",
                             status, message);
       const auto ins = seen.emplace(v, i);
       if(!ins.second)
-        return stage_failed(ORBIFOLD_INVALID_LANDMARKS,
+        return stage_failed(ERROR_INVALID_LANDMARKS,
                             std::string("landmarks ") + std::to_string(ins.first->second) +
                                 " and " + std::to_string(i) + " of " + side +
                                 " are the same vertex " + std::to_string(v),
@@ -177,26 +171,26 @@ inline bool candidate_cones(const Plain_mesh (&pm)[2],
                             const Orbifold_initialization_options& options,
                             std::vector<std::vector<std::size_t>>& candidates,
                             bool& automatic,
-                            Orbifold_initialization_status& status,
+                            Error_code& status,
                             std::string& message) {
   const std::size_t k = number_of_orbifold_cones(options.orbifold_type);
   const std::size_t n = lm[0]->size();
   if(!options.cones.empty()) {
     if(options.cones.size() != k)
-      return stage_failed(ORBIFOLD_INVALID_CONES,
+      return stage_failed(ERROR_INVALID_CONES,
                           std::string("the ") + orbifold_type_name(options.orbifold_type) +
                               " orbifold needs " + std::to_string(k) + " cones, " +
                               std::to_string(options.cones.size()) + " given",
                           status, message);
     for(std::size_t i = 0; i < k; ++i) {
       if(options.cones[i] >= n)
-        return stage_failed(ORBIFOLD_INVALID_CONES,
+        return stage_failed(ERROR_INVALID_CONES,
                             "cone " + std::to_string(options.cones[i]) +
                                 " is not a landmark position (" + std::to_string(n) + " landmarks)",
                             status, message);
       for(std::size_t j = 0; j < i; ++j)
         if(options.cones[i] == options.cones[j])
-          return stage_failed(ORBIFOLD_INVALID_CONES,
+          return stage_failed(ERROR_INVALID_CONES,
                               "cone " + std::to_string(options.cones[i]) + " is given twice",
                               status, message);
     }
@@ -228,12 +222,12 @@ inline bool embed_candidates(const Plain_mesh (&pm)[2],
                              const std::vector<std::vector<std::size_t>>& candidates,
                              Trial& best,
                              Orbifold_initialization_result& r,
-                             Orbifold_initialization_status& status,
+                             Error_code& status,
                              std::string& message) {
   std::vector<std::tuple<int, double, std::vector<std::size_t>>> ranking;
   bool have_best = false;
   std::string last_error;
-  Orbifold_initialization_status last_status = ORBIFOLD_OK;
+  Error_code last_status = OK;
   for(const auto& cand : candidates) {
     Trial trial;
     trial.cones = cand;
@@ -242,7 +236,7 @@ inline bool embed_candidates(const Plain_mesh (&pm)[2],
       std::vector<int> cones;
       for(std::size_t i : cand)
         cones.push_back(int((*lm[s])[i]));
-      Orbifold_initialization_status st;
+      Error_code st;
       const std::string error = embed(pm[s], cones, options, trial.emb[s], st);
       if(!error.empty()) {
         last_error = std::string("mesh ") + (s == 0 ? "A" : "B") + ": " + error;

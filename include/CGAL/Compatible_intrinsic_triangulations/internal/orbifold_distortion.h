@@ -1,11 +1,6 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-// Part of orbifold_initialization.h, whose options (and result) these functions take: the public
-// header comes first, outside the include guard, so that its types are complete and it includes
-// the orbifold headers in order whichever header is included first.
-#include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
-
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_DISTORTION_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_DISTORTION_H
 
@@ -15,6 +10,7 @@
 // with the non-cone landmark pairs pulled together, and the vertices mapped again after each
 // stage.
 
+#include <CGAL/Compatible_intrinsic_triangulations/Orbifold_initialization_options.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_maps.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_mesh.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_seamless.h>

@@ -8,6 +8,8 @@
 // into a Surface_mesh of doubles, checked to be a closed, connected, genus-0 triangle mesh, with
 // the geometry the other stages read from it (relative face areas, points of faces).
 
+#include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -48,7 +50,7 @@ struct Plain_mesh
 };
 
 template <class TriangleMesh, class VPM>
-std::string copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
+Outcome copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
   typedef boost::graph_traits<TriangleMesh> GT;
   std::unordered_map<typename GT::vertex_descriptor, int> index;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -69,21 +71,21 @@ std::string copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
     if(next(next(next(h, tm), tm), tm) != h)
-      return "a face is not a triangle";
+      return Outcome(ERROR_NOT_TRIANGLE_MESH, "a face is not a triangle");
     const std::array<int, 3> c = {index[source(h, tm)], index[target(h, tm)],
                                   index[target(next(h, tm), tm)]};
     out.corners.push_back(c);
     if(out.sm.add_face(Sv(c[0]), Sv(c[1]), Sv(c[2])) == Smesh::null_face())
-      return "the mesh is not an oriented 2-manifold";
+      return Outcome(ERROR_NON_MANIFOLD, "the mesh is not an oriented 2-manifold");
   }
   if(num_faces(out.sm) == 0)
-    return "the mesh has no face";
+    return Outcome(ERROR_EMPTY_MESH, "the mesh has no face");
   for(auto h : halfedges(out.sm))
     if(is_border(h, out.sm))
-      return "the mesh is not closed (it has boundary edges)";
+      return Outcome(ERROR_NOT_CLOSED, "the mesh is not closed (it has boundary edges)");
   for(auto v : vertices(out.sm))
     if(halfedge(v, out.sm) == Smesh::null_halfedge())
-      return "the mesh has an isolated vertex";
+      return Outcome(ERROR_ISOLATED_VERTEX, "the mesh has an isolated vertex");
   // connectivity
   std::vector<char> seen(num_vertices(out.sm), 0);
   std::vector<Sv> stack(1, Sv(0));
@@ -100,13 +102,13 @@ std::string copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
       }
   }
   if(reached != num_vertices(out.sm))
-    return "the mesh is not connected";
+    return Outcome(ERROR_DISCONNECTED_MESH, "the mesh is not connected");
   const long long euler = (long long)(num_vertices(out.sm)) - (long long)(num_edges(out.sm)) +
                           (long long)(num_faces(out.sm));
   if(euler != 2)
-    return "the mesh is not of genus 0 (Euler characteristic " + std::to_string(euler) +
-           ", expected 2)";
-  return std::string();
+    return Outcome(ERROR_NOT_GENUS_ZERO, "the mesh is not of genus 0 (Euler characteristic " +
+                                             std::to_string(euler) + ", expected 2)");
+  return Outcome();
 }
 
 // The relative areas of the faces of `m` (their sum is 1).

@@ -1,11 +1,6 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-// Part of orbifold_initialization.h, whose options (and result) these functions take: the public
-// header comes first, outside the include guard, so that its types are complete and it includes
-// the orbifold headers in order whichever header is included first.
-#include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
-
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_RESULTS_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_RESULTS_H
 
@@ -13,6 +8,7 @@
 // caller's maps, its figures into the result, and the stage of lowest cost among those offered to
 // the caller's assessment (see `compute_orbifold_initial_images()`).
 
+#include <CGAL/Compatible_intrinsic_triangulations/Orbifold_initialization_options.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_maps.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -67,8 +63,7 @@ inline void record_figures(const Trial& best, Orbifold_initialization_result& r)
   r.number_of_error_landmarks = best.error_count;
   r.landmark_error_mean = best.error_mean;
   r.landmark_error_max = best.error_max;
-  r.ok = true;
-  r.status = ORBIFOLD_OK;
+  r.error = OK;
 }
 
 // The usable stage of lowest cost among the stages offered: its figures and images.

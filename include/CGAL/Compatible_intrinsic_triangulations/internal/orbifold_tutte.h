@@ -1,11 +1,6 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-// Part of orbifold_initialization.h, whose options (and result) these functions take: the public
-// header comes first, outside the include guard, so that its types are complete and it includes
-// the orbifold headers in order whichever header is included first.
-#include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
-
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_TUTTE_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_ORBIFOLD_TUTTE_H
 
@@ -14,6 +9,7 @@
 // Orbifold_Tutte_parameterizer_3 with conductivity updates, read back as corner uvs with the cone
 // angles and positions, the cut (copies of the seam vertices) and the tiles of the tiling.
 
+#include <CGAL/Compatible_intrinsic_triangulations/Orbifold_initialization_options.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_cuts.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_embedding.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_mesh.h>
@@ -187,7 +183,7 @@ inline std::string solve_reweighted(const Plain_mesh& m,
                                     Seam_solve& solve,
                                     Embedding& e,
                                     Embedding_readout& readout,
-                                    Orbifold_initialization_status& status) {
+                                    Error_code& status) {
   namespace SMP = CGAL::Surface_mesh_parameterization;
   const Smesh& sm = m.sm;
   std::map<Seam_vertex, int>& indices = solve.indices;
@@ -228,7 +224,7 @@ inline std::string solve_reweighted(const Plain_mesh& m,
       ec = parameterizer.parameterize(mesh, bhd, cmap, uvmap, vimap);
     }
     if(ec != SMP::OK && (iteration == 0 || final_pass)) {
-      status = ORBIFOLD_EMBEDDING_FAILED;
+      status = ERROR_EMBEDDING_FAILED;
       return std::string("the orbifold Tutte embedding failed: ") + SMP::get_error_message(ec);
     }
     if(ec != SMP::OK) { // an update went too far: back to the best embedding
@@ -303,7 +299,7 @@ inline std::string embed(const Plain_mesh& m,
                          const std::vector<int>& cones,
                          const Orbifold_initialization_options& options,
                          Embedding& e,
-                         Orbifold_initialization_status& status) {
+                         Error_code& status) {
   const Smesh& sm = m.sm;
   e = Embedding();
   e.mesh = &m;
@@ -312,7 +308,7 @@ inline std::string embed(const Plain_mesh& m,
   {
     const std::string error = cut_paths(sm, cones, seam, e.paths);
     if(!error.empty()) {
-      status = ORBIFOLD_NO_SEAM;
+      status = ERROR_NO_SEAM;
       return error;
     }
   }
@@ -334,7 +330,7 @@ inline std::string embed(const Plain_mesh& m,
   Seam mesh(sm, seam_edges, seam_vertices);
   for(const auto& s : seam)
     if(!mesh.add_seam(Sv(s.first), Sv(s.second))) {
-      status = ORBIFOLD_NO_SEAM;
+      status = ERROR_NO_SEAM;
       return "cannot add the seam edge (" + std::to_string(s.first) + ", " +
              std::to_string(s.second) + ")";
     }
@@ -343,7 +339,7 @@ inline std::string embed(const Plain_mesh& m,
   {
     const std::string error = open_cones(sm, mesh, cones, solve);
     if(!error.empty()) {
-      status = ORBIFOLD_NO_SEAM;
+      status = ERROR_NO_SEAM;
       return error;
     }
   }
@@ -354,14 +350,14 @@ inline std::string embed(const Plain_mesh& m,
       return error;
   }
   if(e.flipped > options.max_flipped_triangles) {
-    status = ORBIFOLD_EMBEDDING_FOLDED;
+    status = ERROR_EMBEDDING_FOLDED;
     return "the embedding folds: " + std::to_string(e.flipped) + " flipped triangles (at most " +
            std::to_string(options.max_flipped_triangles) + " accepted)";
   }
   read_cut(m, mesh, solve, e);
   build_tiles(readout, e);
   e.build_grid();
-  status = ORBIFOLD_OK;
+  status = OK;
   return std::string();
 }
 

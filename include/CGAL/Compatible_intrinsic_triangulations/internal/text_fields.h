@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Compatible Intrinsic Triangulations for CGAL authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Tokens of the text readers (vertex images, landmarks): whitespace-separated fields, and whole
-// tokens parsed as indices or reals without locale, hexadecimal floats or trailing bytes.
+// Tokens of the text readers (vertex images, landmarks, OBJ): whitespace-separated fields, whole
+// tokens parsed as indices or reals without locale, hexadecimal floats or trailing bytes, and the
+// failure of a reading pass.
 
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_TEXT_FIELDS_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_INTERNAL_TEXT_FIELDS_H
@@ -13,12 +14,30 @@
 #include <limits>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace IO {
 namespace internal {
+
+// a failure of one of the passes of a reader: its 1-based line (0: no line) and reason
+struct Line_failure
+{
+  std::size_t line = 0;
+  std::string reason;
+  Line_failure() = default;
+  Line_failure(std::size_t line, std::string reason)
+    : line(line)
+    , reason(std::move(reason)) {}
+  bool failed() const { return !reason.empty(); }
+  // "<file>:<line>: <reason>", or "<file>: <reason>" when no single line is at fault
+  std::string message(const std::string& filename) const {
+    return line == 0 ? filename + ": " + reason
+                     : filename + ":" + std::to_string(line) + ": " + reason;
+  }
+};
 
 // splits `line` at ASCII whitespace; an embedded NUL byte stays inside its field
 inline std::vector<std::string> split_fields(const std::string& line) {
