@@ -113,23 +113,15 @@ constexpr double coincidence_tolerance = 1e-10;
 
 // ---- small vector helpers
 
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+// dot product, normalization and squared distance: those of the mesh generators
+using generators::dot;
+using generators::normalized;
+using generators::squared_distance;
 
 // Computed as cross product then dot product: swapping a and b negates the result exactly.
 inline double det3(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  return dot3(n, c);
-}
-
-inline Vec3 unit(const Vec3& a) {
-  const double n = std::sqrt(dot3(a, a));
-  CGAL_assertion(n > 0.);
-  return Vec3{a[0] / n, a[1] / n, a[2] / n};
-}
-
-inline double distance2(const Vec3& a, const Vec3& b) {
-  const Vec3 d{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  return dot3(d, d);
+  return dot(n, c);
 }
 
 // Exact sign of det(a, b, c), i.e. of the side of the plane through the origin, a and b on which
@@ -164,14 +156,14 @@ inline double angle_difference(double a, double b) {
 // A fixed rotation of irrational angle (1 radian) about the axis (1, sqrt 2, sqrt 3): no
 // rotated vertex of a tessellation built from rational data lands on a vertex of another one.
 inline Vec3 rotate(const Vec3& p) {
-  const Vec3 k = unit(Vec3{1., std::sqrt(2.), std::sqrt(3.)});
+  const Vec3 k = normalized(Vec3{1., std::sqrt(2.), std::sqrt(3.)});
   const double c = std::cos(1.), s = std::sin(1.);
   const Vec3 kxp{k[1] * p[2] - k[2] * p[1], k[2] * p[0] - k[0] * p[2], k[0] * p[1] - k[1] * p[0]};
-  const double kp = dot3(k, p);
+  const double kp = dot(k, p);
   Vec3 r;
   for(int i = 0; i < 3; ++i)
     r[i] = p[i] * c + kxp[i] * s + k[i] * kp * (1. - c);
-  return unit(r);
+  return normalized(r);
 }
 
 // ---- the embeddings of the parameter domains (documented with the public functions)
@@ -201,11 +193,7 @@ inline Vec3 genus1_position_b(const Vec2& uv) {
 
 // ---- triangle soups
 
-struct Soup
-{
-  std::vector<Vec3> points;
-  std::vector<Triangle> triangles;
-};
+using generators::Soup;
 
 using Scratch_mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
 
@@ -229,31 +217,8 @@ inline Soup soup_of(const Scratch_mesh& m) {
   return soup;
 }
 
-// The regular icosahedron on the unit sphere, faces oriented outward.
-inline Soup unit_icosahedron() {
-  const double g = (1. + std::sqrt(5.)) / 2.;
-  std::vector<Vec3> p;
-  for(int axis = 0; axis < 3; ++axis)
-    for(double s1 : {-1., 1.})
-      for(double s2 : {-g, g}) {
-        Vec3 q{0., 0., 0.};
-        q[(axis + 1) % 3] = s1;
-        q[(axis + 2) % 3] = s2;
-        p.push_back(q);
-      }
-  Soup soup;
-  const auto edge = [&](std::size_t i, std::size_t j) { return distance2(p[i], p[j]) < 4.5; };
-  for(std::size_t i = 0; i < 12; ++i)
-    for(std::size_t j = i + 1; j < 12; ++j)
-      for(std::size_t k = j + 1; k < 12; ++k)
-        if(edge(i, j) && edge(j, k) && edge(i, k))
-          soup.triangles.push_back(det3(p[i], p[j], p[k]) > 0. ? Triangle{i, j, k}
-                                                               : Triangle{i, k, j});
-  CGAL_assertion(soup.triangles.size() == 20);
-  for(const Vec3& q : p)
-    soup.points.push_back(unit(q));
-  return soup;
-}
+// The regular icosahedron on the unit sphere, faces oriented outward (generators.h).
+inline Soup unit_icosahedron() { return generators::icosahedron(); }
 
 // Class I geodesic sphere of frequency n: every icosahedron face is cut into n^2 triangles by
 // the lattice of barycentric points (a, b, c) / n, projected on the unit sphere. 20 n^2 faces,
@@ -296,7 +261,7 @@ inline Soup geodesic_sphere(std::size_t n) {
             const double a = double(wp), b = double(wq);
             id = soup.points.size();
             soup.points.push_back(
-                unit(Vec3{a * P[0] + b * Q[0], a * P[1] + b * Q[1], a * P[2] + b * Q[2]}));
+                normalized(Vec3{a * P[0] + b * Q[0], a * P[1] + b * Q[1], a * P[2] + b * Q[2]}));
             edge_points.emplace(key, id);
           }
         } else {
@@ -305,7 +270,7 @@ inline Soup geodesic_sphere(std::size_t n) {
             for(int c = 0; c < 3; ++c)
               q[c] += double(w[k]) * ico.points[t[k]][c];
           id = soup.points.size();
-          soup.points.push_back(unit(q));
+          soup.points.push_back(normalized(q));
         }
         local[i * (n + 1) + j] = id;
       }
@@ -429,7 +394,7 @@ public:
       for(int k = 0; k < 3; ++k)
         for(int i = 0; i < 3; ++i)
           c[i] += directions_[corners_[f][k]][i];
-      if(dot3(c, c) > 0.)
+      if(dot(c, c) > 0.)
         buckets_[bucket(c)] = f;
     }
   }
@@ -524,7 +489,7 @@ private:
     loc.face = f;
     const Triangle& c = corners_[f];
     for(int k = 0; k < 3; ++k)
-      if(distance2(d, directions_[c[k]]) < coincidence_tolerance * coincidence_tolerance) {
+      if(squared_distance(d, directions_[c[k]]) < coincidence_tolerance * coincidence_tolerance) {
         loc.weights[k] = 1.;
         return loc;
       }

@@ -9,6 +9,9 @@
 
 #include "test_utils.h"
 
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
 #include <filesystem>
 
 #include <chrono>
@@ -171,6 +174,24 @@ TEST_CASE("invalid inputs give errors", "[orbifold]") {
       CIT::compute_orbifold_initial_images(torus, b, {0, 5, 10, 20}, {0, 5, 10, 20}, tb, ba, o);
   CHECK(r.error == CIT::ERROR_NOT_GENUS_ZERO);
   CHECK(r.message.find("genus 0") != std::string::npos);
+  // the input checks of the CIT apply: an open mesh, and one with two components
+  {
+    Mesh open = b;
+    CGAL::Euler::remove_face(halfedge(*faces(open).begin(), open), open);
+    Image_map to = open.add_property_map<Mesh::Vertex_index, Face_location>("v:img2").first;
+    const auto r_open =
+        CIT::compute_orbifold_initial_images(a, open, {0, 1, 2, 3}, {0, 1, 2, 3}, ab, to, o);
+    CHECK(r_open.error == CIT::ERROR_NOT_CLOSED);
+    CHECK(r_open.message.rfind("mesh B: ", 0) == 0);
+    Mesh two = a, small;
+    CIT::make_icosphere(small, 1, 0.5);
+    CGAL::copy_face_graph(small, two); // a second sphere in the same mesh
+    Image_map tt = two.add_property_map<Mesh::Vertex_index, Face_location>("v:img2").first;
+    const auto r_two =
+        CIT::compute_orbifold_initial_images(two, b, {0, 1, 2, 3}, {0, 1, 2, 3}, tt, ba, o);
+    CHECK(r_two.error == CIT::ERROR_DISCONNECTED_MESH);
+    CHECK(r_two.message.rfind("mesh A: ", 0) == 0);
+  }
   // a correct call on two spheres
   const auto ok = call({0, 1, 2, 3}, {0, 1, 2, 3}, o);
   INFO(ok.message);

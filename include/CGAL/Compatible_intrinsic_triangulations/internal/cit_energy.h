@@ -9,6 +9,7 @@
 // Cit_core (internal/cit_core.h).
 
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/symmetric_dirichlet.h>
 
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
@@ -39,16 +40,7 @@ double Cit_core<LayoutKernel>::lengths_energy(
   b0 *= sb;
   b1 *= sb;
   b2 *= sb;
-  const Vec2 pa = third_corner(a0, a1, a2), pb = third_corner(b0, b1, b2);
-  // D = [c1 - c0, c2 - c0] with c0 = 0, c1 = (l0, 0)
-  const double areaA = 0.5 * a0 * pa.y, areaB = 0.5 * b0 * pb.y;
-  // J = DB DA^-1, DA = [[a0, pa.x], [0, pa.y]]
-  const double inv00 = 1 / a0, inv01 = -pa.x / (a0 * pa.y), inv11 = 1 / pa.y;
-  const double j00 = b0 * inv00, j01 = b0 * inv01 + pb.x * inv11, j10 = 0, j11 = pb.y * inv11;
-  const double J2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
-  const double detJ = j00 * j11 - j01 * j10;
-  const double Jinv2 = J2 / (detJ * detJ); // ||J^-1||^2 = ||J||^2 / det^2 in 2D
-  return areaB * J2 + areaA * Jinv2;
+  return symmetric_dirichlet_from_lengths(a0, a1, a2, b0, b1, b2);
 }
 
 } // namespace internal

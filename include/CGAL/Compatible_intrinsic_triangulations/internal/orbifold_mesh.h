@@ -9,6 +9,7 @@
 // the geometry the other stages read from it (relative face areas, points of faces).
 
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/input_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -49,20 +50,28 @@ struct Plain_mesh
   double diagonal = 1;
 };
 
+// Copies `tm` into `out` after the input checks of the CIT (Input_mesh::read(): a closed,
+// connected, manifold triangle mesh with finite points and no degenerate face) and the genus-0
+// check of the orbifold embeddings.
 template <class TriangleMesh, class VPM>
 Outcome copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
-  typedef boost::graph_traits<TriangleMesh> GT;
-  std::unordered_map<typename GT::vertex_descriptor, int> index;
+  Input_mesh<TriangleMesh> in;
+  const Error_code checked = in.read(tm, vpm);
+  if(checked != OK)
+    return Outcome(checked, get_error_message(checked));
+  const Triangulation& T = in.mesh;
+  const long long euler = (long long)(T.number_of_vertices()) - (long long)(T.number_of_edges()) +
+                          (long long)(T.number_of_faces());
+  if(euler != 2)
+    return Outcome(ERROR_NOT_GENUS_ZERO, "the mesh is not of genus 0 (Euler characteristic " +
+                                             std::to_string(euler) + ", expected 2)");
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for(auto v : vertices(tm)) {
-    const auto& p = get(vpm, v);
-    const P3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  for(const std::array<double, 3>& q : in.positions) {
     for(int i = 0; i < 3; ++i) {
       lo[i] = (std::min)(lo[i], q[i]);
       hi[i] = (std::max)(hi[i], q[i]);
     }
-    index.emplace(v, int(index.size()));
-    out.sm.add_vertex(q);
+    out.sm.add_vertex(P3(q[0], q[1], q[2]));
   }
   double d = 0;
   for(int i = 0; i < 3; ++i)
@@ -70,44 +79,11 @@ Outcome copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
   out.diagonal = d > 0 ? std::sqrt(d) : 1.;
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
-    if(next(next(next(h, tm), tm), tm) != h)
-      return Outcome(ERROR_NOT_TRIANGLE_MESH, "a face is not a triangle");
-    const std::array<int, 3> c = {index[source(h, tm)], index[target(h, tm)],
-                                  index[target(next(h, tm), tm)]};
+    const std::array<int, 3> c = {in.index(source(h, tm)), in.index(target(h, tm)),
+                                  in.index(target(next(h, tm), tm))};
     out.corners.push_back(c);
-    if(out.sm.add_face(Sv(c[0]), Sv(c[1]), Sv(c[2])) == Smesh::null_face())
-      return Outcome(ERROR_NON_MANIFOLD, "the mesh is not an oriented 2-manifold");
+    out.sm.add_face(Sv(c[0]), Sv(c[1]), Sv(c[2])); // cannot fail on a checked mesh
   }
-  if(num_faces(out.sm) == 0)
-    return Outcome(ERROR_EMPTY_MESH, "the mesh has no face");
-  for(auto h : halfedges(out.sm))
-    if(is_border(h, out.sm))
-      return Outcome(ERROR_NOT_CLOSED, "the mesh is not closed (it has boundary edges)");
-  for(auto v : vertices(out.sm))
-    if(halfedge(v, out.sm) == Smesh::null_halfedge())
-      return Outcome(ERROR_ISOLATED_VERTEX, "the mesh has an isolated vertex");
-  // connectivity
-  std::vector<char> seen(num_vertices(out.sm), 0);
-  std::vector<Sv> stack(1, Sv(0));
-  seen[0] = 1;
-  std::size_t reached = 1;
-  while(!stack.empty()) {
-    const Sv v = stack.back();
-    stack.pop_back();
-    for(Sv w : vertices_around_target(halfedge(v, out.sm), out.sm))
-      if(!seen[std::size_t(w)]) {
-        seen[std::size_t(w)] = 1;
-        ++reached;
-        stack.push_back(w);
-      }
-  }
-  if(reached != num_vertices(out.sm))
-    return Outcome(ERROR_DISCONNECTED_MESH, "the mesh is not connected");
-  const long long euler = (long long)(num_vertices(out.sm)) - (long long)(num_edges(out.sm)) +
-                          (long long)(num_faces(out.sm));
-  if(euler != 2)
-    return Outcome(ERROR_NOT_GENUS_ZERO, "the mesh is not of genus 0 (Euler characteristic " +
-                                             std::to_string(euler) + ", expected 2)");
   return Outcome();
 }
 

@@ -35,10 +35,10 @@
 // (length / height)^2), so gamma is obtained as gamma = alpha |J|^2 / 2, with |J|^2 evaluated on
 // the layouts corner 0 = (0, 0), corner 1 = (l_0, 0), corner 2 = (x, y),
 //   x = (a_0 + (a_2 - a_1)) / (2 l_0),   y = 2 Area / l_0,
-// the layout Cit_core::face_energy() uses (a_2 - a_1 is exact when a_1 and a_2 are close, as
-// (l_2 - l_1)(l_2 + l_1) is there). The two evaluations then agree to a few ulps even for
-// needles and caps, and E(a, a) = s exactly. The closed forms below use this gamma; they are the
-// derivatives of the same function, so value and derivatives agree up to rounding.
+// the layout of symmetric_dirichlet_from_lengths() (a_2 - a_1 is exact when a_1 and a_2 are
+// close, as (l_2 - l_1)(l_2 + l_1) is there), which evaluates the value itself, for the CIT and
+// for the derivatives alike. The closed forms below use this gamma; they are the derivatives of
+// the same function, so value and derivatives agree up to rounding even for needles and caps.
 //
 // Derivatives with respect to the squared lengths. With u = M a, v = M b:
 //   d alpha = 2 u . da,  d beta = 2 v . db,  d gamma = v . da + u . db,
@@ -66,6 +66,8 @@
 // The energy only sees squared lengths: a reflected layout has the same energy as the original.
 // Orientation (and the injectivity of the map) are the caller's concern.
 
+#include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -82,15 +84,27 @@ namespace internal {
 /// lengths (accurate for needles and for flat triangles); the result is <= 0 for a degenerate or
 /// impossible triangle, and NaN for negative or NaN input
 inline double sixteen_squared_area_from_squared_lengths(const std::array<double, 3>& sq) {
-  double a = std::sqrt(sq[0]), b = std::sqrt(sq[1]), c = std::sqrt(sq[2]);
-  // sort a >= b >= c
-  if(a < b)
-    std::swap(a, b);
-  if(a < c)
-    std::swap(a, c);
-  if(b < c)
-    std::swap(b, c);
-  return (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return sixteen_squared_area_from_lengths(std::sqrt(sq[0]), std::sqrt(sq[1]), std::sqrt(sq[2]));
+}
+
+/// returns the symmetric Dirichlet energy Area_B |J|^2 + Area_A |J^-1|^2 of the face whose
+/// triangles have edge lengths (a0, a1, a2) on side A and (b0, b1, b2) on side B, edge i running
+/// from corner i to corner i+1. This is the one evaluation of the energy's value: the CIT's
+/// energy (`Cit_core::face_energy()`), its energy flips and the value of the derivatives below all
+/// use it. Both triangles are laid out with corner 0 at the origin and corner 1 at (l0, 0)
+/// (third_corner()); a degenerate triangle gives an infinite or NaN value.
+inline double
+symmetric_dirichlet_from_lengths(double a0, double a1, double a2, double b0, double b1, double b2) {
+  const Vec2 pa = third_corner(a0, a1, a2), pb = third_corner(b0, b1, b2);
+  // D = [c1 - c0, c2 - c0] with c0 = 0, c1 = (l0, 0)
+  const double areaA = 0.5 * a0 * pa.y, areaB = 0.5 * b0 * pb.y;
+  // J = DB DA^-1, DA = [[a0, pa.x], [0, pa.y]]
+  const double inv00 = 1 / a0, inv01 = -pa.x / (a0 * pa.y), inv11 = 1 / pa.y;
+  const double j00 = b0 * inv00, j01 = b0 * inv01 + pb.x * inv11, j10 = 0, j11 = pb.y * inv11;
+  const double J2 = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
+  const double detJ = j00 * j11 - j01 * j10;
+  const double Jinv2 = J2 / (detJ * detJ); // ||J^-1||^2 = ||J||^2 / det^2 in 2D
+  return areaB * J2 + areaA * Jinv2;
 }
 
 /// the quantities the symmetric Dirichlet energy of a face is made of (see the file comment)
@@ -125,22 +139,16 @@ inline bool symmetric_dirichlet_invariants(const std::array<double, 3>& a2,
   return std::isfinite(inv.J2);
 }
 
-/// returns the energy Area_B |J|^2 + Area_A |J^-1|^2 from the invariants of a non-degenerate
-/// face
-inline double symmetric_dirichlet_value(const Symmetric_dirichlet_invariants& inv) {
-  // Area_B |J|^2 + Area_A |J|^2 (Area_A / Area_B)^2
-  return 0.25 * inv.J2 * (inv.t + inv.s * ((inv.s * inv.s) / (inv.t * inv.t)));
-}
-
-/// returns the symmetric Dirichlet energy Area_B |J|^2 + Area_A |J^-1|^2 of the face whose
-/// triangles have squared edge lengths `a2` (side A) and `b2` (side B), edge i running from
-/// corner i to corner i+1; returns +infinity if either triangle is degenerate
+/// returns the symmetric Dirichlet energy of symmetric_dirichlet_from_lengths() for the face
+/// whose triangles have squared edge lengths `a2` (side A) and `b2` (side B); returns +infinity
+/// if either triangle is degenerate (its stable 16 Area^2 is not positive)
 inline double symmetric_dirichlet_from_squared_lengths(const std::array<double, 3>& a2,
                                                        const std::array<double, 3>& b2) {
-  Symmetric_dirichlet_invariants inv;
-  if(!symmetric_dirichlet_invariants(a2, b2, inv))
+  if(!(sixteen_squared_area_from_squared_lengths(a2) > 0) ||
+     !(sixteen_squared_area_from_squared_lengths(b2) > 0))
     return std::numeric_limits<double>::infinity();
-  return symmetric_dirichlet_value(inv);
+  return symmetric_dirichlet_from_lengths(std::sqrt(a2[0]), std::sqrt(a2[1]), std::sqrt(a2[2]),
+                                          std::sqrt(b2[0]), std::sqrt(b2[1]), std::sqrt(b2[2]));
 }
 
 /// the value, gradient and Hessian of a face energy with respect to six variables
@@ -167,7 +175,7 @@ symmetric_dirichlet_derivatives_from_squared_lengths(const std::array<double, 3>
   }
   const double s = inv.s, t = inv.t, alpha = s * s, beta = t * t, gamma = inv.gamma;
   const double ia = 1 / alpha, ib = 1 / beta;
-  d.value = symmetric_dirichlet_value(inv);
+  d.value = symmetric_dirichlet_from_squared_lengths(a2, b2);
 
   // g(alpha, beta) = t / alpha + s / beta and its derivatives
   const double g = t * ia + s * ib;

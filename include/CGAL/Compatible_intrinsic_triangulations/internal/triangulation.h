@@ -56,9 +56,9 @@ inline double standardize_angle(double a, double period) {
   return r;
 }
 
-/// area of a triangle from its sides (Kahan's stable form of Heron's formula, radicand clamped
-/// at 0)
-inline double area_from_lengths(double a, double b, double c) {
+/// 16 Area^2 of a triangle from its sides, by Kahan's stable ordering of Heron's formula: <= 0 for
+/// a degenerate or impossible triangle, NaN for negative or NaN sides
+inline double sixteen_squared_area_from_lengths(double a, double b, double c) {
   // sort a >= b >= c
   if(a < b)
     std::swap(a, b);
@@ -66,8 +66,13 @@ inline double area_from_lengths(double a, double b, double c) {
     std::swap(a, c);
   if(b < c)
     std::swap(b, c);
-  const double r = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
-  return 0.25 * std::sqrt(std::max(0.0, r));
+  return (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+}
+
+/// area of a triangle from its sides (Kahan's stable form of Heron's formula, radicand clamped
+/// at 0)
+inline double area_from_lengths(double a, double b, double c) {
+  return 0.25 * std::sqrt(std::max(0.0, sixteen_squared_area_from_lengths(a, b, c)));
 }
 
 /// angle opposite to side `c` in a triangle with sides a, b, c (atan2 of the stable area and
