@@ -82,13 +82,16 @@ set(CIT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 if(CIT_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(test/Compatible_intrinsic_triangulations)
 endif()
 if(CIT_BUILD_EXAMPLES)
-  add_subdirectory(examples/Compatible_intrinsic_triangulations)
   # the command-line tools cit_map and cit_batch, built with the examples (the CLI tests in
-  # test/ use the same guard)
+  # test/ use the same guard). First, so that cit_map.cpp, the longest translation unit, starts
+  # first in a parallel build instead of finishing alone.
   add_subdirectory(tools)
+  add_subdirectory(examples/Compatible_intrinsic_triangulations)
+endif()
+if(CIT_BUILD_TESTS)
+  add_subdirectory(test/Compatible_intrinsic_triangulations)
 endif()
 if(CIT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Compatible_intrinsic_triangulations)

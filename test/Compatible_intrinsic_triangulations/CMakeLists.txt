@@ -31,8 +31,7 @@ cit_add_test(test_genus)
 target_include_directories(test_overlay PRIVATE ${PROJECT_SOURCE_DIR}/tools/cit_map/render)
 
 # Command-line tests of cit_map (tools/cit_map): exit codes, messages and report.json. The tools
-# directory is added after this one, with the examples (CIT_BUILD_EXAMPLES), so the guard is the
-# option, not if(TARGET cit_map); $<TARGET_FILE:cit_map> is resolved at generation time.
+# are built with the examples (CIT_BUILD_EXAMPLES), so that option is the guard.
 if(CIT_BUILD_EXAMPLES)
   foreach(case help demo demo_genus missing_mesh malformed_map bad_meshes cit_failed data_dir out_is_input landmarks
                landmarks_fallback bad_landmarks overlay texture render optimize resume energy_flips

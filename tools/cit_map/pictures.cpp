@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// cit_map rendering: the translation unit of the renderer (see pictures.h). render_png.h, which
-// compiles the stb implementations, must be the first inclusion of the stb headers.
+// cit_map rendering: the translation unit of the renderer (see pictures.h). The renderer's
+// render_stb.h, which compiles the stb implementations, must be the first inclusion of the stb
+// headers.
 
 #ifdef CIT_HAVE_STB
 #include "energy_plot.h"

@@ -260,10 +260,13 @@ symmetric_dirichlet_derivatives(const std::array<Corner_parametrization, 3>& a,
 /// negative eigenvalue is replaced by `replacement` (zero eigenvalues stay zero) and the block is
 /// rebuilt; a block without negative eigenvalues is left exactly as it was. The inactive rows and
 /// columns are set to 0. A block with a non-finite entry (or whose decomposition fails) becomes
-/// `replacement` times the identity.
-inline void project_to_positive_semidefinite(Eigen::Matrix<double, 6, 6>& H,
-                                             const std::array<bool, 6>& active,
-                                             double replacement = 1e-10) {
+/// `replacement` times the identity. (A template on the matrix type `Matrix6`, an
+/// `Eigen::Matrix<double, 6, 6>`, so that only the programs that use it instantiate Eigen's
+/// eigen-solver: a third of the time of parsing this header otherwise.)
+template <class Matrix6>
+void project_to_positive_semidefinite(Matrix6& H,
+                                      const std::array<bool, 6>& active,
+                                      double replacement = 1e-10) {
   typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> Block;
   std::array<int, 6> index;
   int n = 0;
