@@ -329,6 +329,14 @@ TEST_CASE("bad input meshes are rejected with an error", "[signpost]") {
     Signpost t(m);
     REQUIRE(t.error_code() == CIT::ERROR_NOT_CLOSED);
   }
+  SECTION("a face removed with the low-level remove_face(), its halfedges kept") {
+    // the halfedges still name the removed face: reported, not read out of bounds
+    Mesh m;
+    CIT::make_icosphere(m, 1);
+    m.remove_face(*faces(m).begin());
+    Signpost t(m);
+    REQUIRE(t.error_code() == CIT::ERROR_INVALID_COMBINATORICS);
+  }
   SECTION("empty mesh") {
     Mesh m;
     Signpost t(m);

@@ -262,6 +262,7 @@ TEST_CASE("OBJ round trip with seams is exact", "[texture_io]") {
   const CITIO::OBJ_read_result read = CITIO::read_OBJ_with_texture_coordinates(obj, r, ruv);
   INFO(read.message);
   REQUIRE(read);
+  CHECK(read.message.empty());
   CHECK(read.has_texture_coordinates);
   REQUIRE(r.number_of_vertices() == m.number_of_vertices());
   REQUIRE(r.number_of_faces() == m.number_of_faces());
@@ -317,6 +318,7 @@ TEST_CASE("OBJ without texture coordinates", "[texture_io]") {
     INFO(read.message);
     REQUIRE(read);
     CHECK_FALSE(read.has_texture_coordinates);
+    CHECK(read.message.empty());
     REQUIRE(r.number_of_faces() == 6);
     for(H h : halfedges(r))
       CHECK(get(ruv, h) == sentinel); // untouched

@@ -60,7 +60,9 @@ enum Error_code {
   ERROR_NO_SEAM,                    ///< no disjoint cut paths between the cones were found
   ERROR_EMBEDDING_FAILED,           ///< the linear solve of an orbifold Tutte embedding failed
   ERROR_EMBEDDING_FOLDED,           ///< an embedding has more flipped triangles than allowed
-  ERROR_INVALID_OPTION              ///< an option is out of its valid range
+  ERROR_INVALID_OPTION,             ///< an option is out of its valid range
+  ERROR_INVALID_COMBINATORICS       ///< a halfedge of the input mesh names a vertex, face or
+                                    ///< halfedge that the mesh does not list (e.g. a removed face)
 };
 
 /// \ingroup PkgCITRef
@@ -137,6 +139,8 @@ inline const char* get_error_message(Error_code code) {
     return "The orbifold embedding has too many flipped triangles";
   case ERROR_INVALID_OPTION:
     return "An option is out of its valid range";
+  case ERROR_INVALID_COMBINATORICS:
+    return "A halfedge of the input mesh names an element that the mesh does not list";
   }
   return "Unknown error";
 }

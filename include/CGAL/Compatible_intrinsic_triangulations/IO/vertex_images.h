@@ -530,7 +530,6 @@ Vertex_image_read_result read_vertex_images(const std::string& filename,
 
   for(std::size_t s = 0; s < n_src; ++s)
     put(images, src_vertices[s], locations[s]);
-  result.error = OK;
   return result;
 }
 

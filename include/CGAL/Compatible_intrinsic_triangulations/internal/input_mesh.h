@@ -85,6 +85,13 @@ struct Input_mesh : public Input_geometry
   int index(face_descriptor f) const { return face_index[get(fimap, f)]; }
   int index(halfedge_descriptor h) const { return halfedge_index[get(himap, h)]; }
 
+  // the compact index stored at `raw` in `table`, or `null_index` if `raw` is not listed
+  template <class Raw>
+  static int checked_index(const std::vector<int>& table, Raw raw) {
+    const std::size_t i = std::size_t(raw);
+    return i < table.size() ? table[i] : null_index;
+  }
+
   /// reads `tm` with the point map `vpm`; returns the first problem found, if any
   template <class VertexPointMap>
   Error_code read(const TriangleMesh& g, VertexPointMap vpm) {
@@ -153,16 +160,30 @@ struct Input_mesh : public Input_geometry
     T.vertex_halfedge.assign(nv, null_index);
     T.face_halfedge.assign(nf, null_index);
     T.vertex_angle_sum.assign(nv, 0);
+    // every element a halfedge names must be one the mesh lists (a Surface_mesh edited with
+    // low-level calls such as remove_face() can leave halfedges naming removed elements)
     for(int h = 0; h < nh; ++h) {
       const halfedge_descriptor hd = halfedge_descriptors[h];
-      T.next_halfedge[h] = index(next(hd, g));
-      T.target_vertex[h] = index(target(hd, g));
-      T.incident_face[h] = index(face(hd, g));
+      T.next_halfedge[h] = checked_index(halfedge_index, get(himap, next(hd, g)));
+      T.target_vertex[h] = checked_index(vertex_index, get(vimap, target(hd, g)));
+      T.incident_face[h] = checked_index(face_index, get(fimap, face(hd, g)));
+      if(T.next_halfedge[h] == null_index || T.target_vertex[h] == null_index ||
+         T.incident_face[h] == null_index)
+        return ERROR_INVALID_COMBINATORICS;
+    }
+    // every halfedge on a 3-cycle of its own face, so that the walks around vertices terminate
+    for(int h = 0; h < nh; ++h) {
+      const int n1 = T.next_halfedge[h], n2 = T.next_halfedge[n1];
+      if(T.next_halfedge[n2] != h || T.incident_face[n1] != T.incident_face[h] ||
+         T.incident_face[n2] != T.incident_face[h])
+        return ERROR_INVALID_COMBINATORICS;
     }
     for(face_descriptor f : faces(g)) {
       const int fi = index(f);
       face_descriptors[fi] = f;
-      T.face_halfedge[fi] = index(halfedge(f, g));
+      T.face_halfedge[fi] = checked_index(halfedge_index, get(himap, halfedge(f, g)));
+      if(T.face_halfedge[fi] == null_index || T.incident_face[T.face_halfedge[fi]] != fi)
+        return ERROR_INVALID_COMBINATORICS;
     }
     for(int e = 0; e < n; ++e) {
       const std::array<double, 3>& a = positions[T.source(2 * e)];
@@ -207,7 +228,9 @@ struct Input_mesh : public Input_geometry
       const int v = index(vd);
       if(outgoing_count[v] == 0)
         return ERROR_ISOLATED_VERTEX;
-      const int h0 = index(opposite(halfedge(vd, g), g));
+      const int h0 = checked_index(halfedge_index, get(himap, opposite(halfedge(vd, g), g)));
+      if(h0 == null_index || T.source(h0) != v)
+        return ERROR_INVALID_COMBINATORICS;
       T.vertex_halfedge[v] = h0;
       if(T.degree(v) != outgoing_count[v])
         return ERROR_NON_MANIFOLD;
