@@ -157,10 +157,12 @@ TEST_CASE("two threads build the same CIT", "[compatible]") {
       REQUIRE(t1.length(h) == t2.length(h));
     }
   }
-  // a failing side reports the same error either way
+  // a failing side reports the same error either way (two images refused as they are, not
+  // moved apart)
   auto bad = bi;
   const auto v0 = *b.vertices().begin(), v1 = *std::next(b.vertices().begin());
   put(bad, v1, get(bad, v0));
+  options.separate_coinciding_images = false;
   options.threads = 1;
   const CIT::Error_code e1 = one.initialize(ai, bad, options);
   const std::string m1 = one.message();
@@ -260,9 +262,37 @@ TEST_CASE("CIT input errors", "[compatible]") {
   SECTION("two vertices with the same image") {
     auto it = vertices(a).begin();
     const auto v0 = *it++;
-    a_img[*it] = a_img[v0];
+    const auto v1 = *it;
+    a_img[v1] = a_img[v0];
+    // as in the reference: refused
+    CIT::Initialization_options strict;
+    strict.separate_coinciding_images = false;
+    Cit refused(a, b);
+    REQUIRE(refused.initialize(a_img, b_img, strict) == CIT::ERROR_INCONSISTENT_VERTEX_IMAGES);
+    // by default the second image moves apart, toward the centroid of its face, and the
+    // construction (with its patch repair) goes on from there
     Cit cit(a, b);
-    REQUIRE(cit.initialize(a_img, b_img) == CIT::ERROR_INCONSISTENT_VERTEX_IMAGES);
+    const CIT::Error_code ec = cit.initialize(a_img, b_img);
+    INFO(cit.message());
+    REQUIRE(ec == CIT::OK);
+    CHECK(cit.statistics().separated_images == 1);
+    const Cit::Face_location l0 = cit.built_image(0, 0), l1 = cit.built_image(0, 1);
+    CHECK((l0.first != l1.first || l0.second != l1.second));
+    // valid for the images it was built from, which build it again without moving anything
+    auto a_built = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:built").first;
+    auto b_built = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:built").first;
+    int i = 0;
+    for(auto v : vertices(a))
+      a_built[v] = cit.built_image(0, i++);
+    i = 0;
+    for(auto v : vertices(b))
+      b_built[v] = cit.built_image(1, i++);
+    std::ostringstream why;
+    REQUIRE(cit.is_valid(a_built, b_built, &why));
+    Cit again(a, b);
+    REQUIRE(again.initialize(a_built, b_built) == CIT::OK);
+    CHECK(again.statistics().separated_images == 0);
+    CHECK(again.energy() == cit.energy());
   }
 }
 

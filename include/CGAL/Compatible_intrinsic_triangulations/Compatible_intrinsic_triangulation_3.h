@@ -65,6 +65,13 @@ struct Initialization_options
   /// untouched, and the CIT is built again; round k grows the patches by k rings of faces. 0: fail
   /// as the reference does. The optimizer's trial builds never repair.
   int patch_repair_rounds = 4;
+  /// an image that cannot be inserted as given, because it is, in double precision, the image of
+  /// another vertex or a vertex already merged (as where an embedding collapsed a region), is
+  /// moved toward the centroid of its input face, by \f$10^{-9}\f$ of the way and then 8 times
+  /// more at each try, until it can be inserted; vertex-to-vertex images (anchors) are never
+  /// moved. `false`: such images are an error (`ERROR_INCONSISTENT_VERTEX_IMAGES` or
+  /// `ERROR_DEGENERATE_INSERTION`), as in the reference
+  bool separate_coinciding_images = true;
 };
 
 /// \ingroup PkgCITRef

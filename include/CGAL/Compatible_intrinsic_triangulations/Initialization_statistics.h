@@ -15,9 +15,13 @@ namespace Compatible_intrinsic_triangulations {
 /// (wall-clock seconds).
 struct Initialization_statistics
 {
-  long insertions = 0;         ///< vertices inserted (images that are not input vertices)
-  long delaunay_flips = 0;     ///< flips of the restricted intrinsic Delaunay stage
-  long nearby_merges = 0;      ///< collapses of nearby (original, inserted) pairs
+  long insertions = 0;     ///< vertices inserted (images that are not input vertices)
+  long delaunay_flips = 0; ///< flips of the restricted intrinsic Delaunay stage
+  long nearby_merges = 0;  ///< collapses of nearby (original, inserted) pairs
+  /// images moved apart before their insertion because they coincided, in double precision,
+  /// with another image or a merged vertex
+  /// (`Initialization_options::separate_coinciding_images`)
+  long separated_images = 0;
   long simple_flips = 0;       ///< FlipToCompatible: SimpleFlip flips
   long simple_co_flips = 0;    ///< FlipToCompatible: SimpleCoFlip flips
   long flip_compatible = 0;    ///< FlipToCompatible: FlipCompatible flips

@@ -288,11 +288,20 @@ public:
 
   // ================================================================ stages
   /// inserts the images of `from`'s vertices into the other model; touches only that model's
-  /// data (so that both directions may run at once), counting the insertions in `insertions`
+  /// data (so that both directions may run at once), counting the insertions in `insertions`.
+  /// With `separate`, an image that cannot be inserted (it coincides with another image or a
+  /// merged vertex in double precision) is moved toward the centroid of its input face until it
+  /// can; `images` then holds the moved image, and `separated` counts them
   Error_code insert_images(int from,
-                           const std::vector<Surface_point>& images,
+                           std::vector<Surface_point>& images,
+                           bool separate,
                            std::string& message,
-                           int& insertions);
+                           int& insertions,
+                           int& separated);
+  /// the fractions of an input face by which an image is moved toward its centroid when it
+  /// cannot be inserted: from the first, multiplied by 8 until the last
+  static constexpr double separation_first_step = 1e-9;
+  static constexpr double separation_last_step = 0.5;
 
   /// restricted intrinsic Delaunay flipping of one model (touches only its data); the flips
   int delaunay(int side) {

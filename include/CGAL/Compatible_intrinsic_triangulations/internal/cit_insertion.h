@@ -14,15 +14,35 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
+// the point at fraction t of the way from p (a face or edge point of input mesh I) to the
+// centroid of its input face (for an edge point, the face of the edge's canonical halfedge)
+inline Surface_point
+toward_face_centroid(const Triangulation& I, const Surface_point& p, double t) {
+  int F = p.element;
+  std::array<double, 3> b = p.coordinates;
+  if(p.is_edge()) {
+    F = I.face(2 * p.element);
+    point_in_face(I, p, F, b);
+  }
+  for(double& w : b)
+    w = (1 - t) * w + t / 3;
+  return Surface_point::face(F, b[0], b[1], b[2]);
+}
+
 template <class LayoutKernel>
 Error_code Cit_core<LayoutKernel>::insert_images(int from,
-                                                 const std::vector<Surface_point>& images,
+                                                 std::vector<Surface_point>& images,
+                                                 bool separate,
                                                  std::string& message,
-                                                 int& insertions) {
+                                                 int& insertions,
+                                                 int& separated) {
   const int to = 1 - from;
+  const char* model = from == 0 ? "A" : "B";
   insertions = 0;
+  separated = 0;
   {
-    // two vertices with exactly the same image cannot both be inserted
+    // two vertices with exactly the same image cannot both be inserted; with `separate`, only
+    // vertex images (anchors, never moved) are refused here, the others are separated below
     std::vector<int> order(n[from]);
     for(int i = 0; i < n[from]; ++i)
       order[i] = i;
@@ -33,36 +53,55 @@ Error_code Cit_core<LayoutKernel>::insert_images(int from,
     std::sort(order.begin(), order.end(),
               [&](int x, int y) { return rank(images[x]) < rank(images[y]); });
     for(int k = 1; k < n[from]; ++k)
-      if(images[order[k]] == images[order[k - 1]]) {
+      if(images[order[k]] == images[order[k - 1]] && (!separate || images[order[k]].is_vertex())) {
         message = std::string("vertices ") + std::to_string(order[k - 1]) + " and " +
-                  std::to_string(order[k]) + " of " + (from == 0 ? "A" : "B") +
-                  " have the same image";
+                  std::to_string(order[k]) + " of " + model + " have the same image";
         return ERROR_INCONSISTENT_VERTEX_IMAGES;
       }
   }
-  for(int i = 0; i < n[from]; ++i) {
-    const int v = tri[to].insert_input_point(images[i]);
+  // inserts p; returns the new vertex, or null (with `why`) if p is, in double precision, an
+  // intrinsic vertex that cannot take it (another image, or an input vertex already merged)
+  auto insert = [&](const Surface_point& p, std::string& why) {
+    const int v = tri[to].insert_input_point(p);
     if(v == null_index) {
-      message = std::string("the image of vertex ") + std::to_string(i) + " of " +
-                (from == 0 ? "A" : "B") +
-                " is, in double precision, at a vertex of the intrinsic triangulation (an "
-                "input vertex or another image): inserting it would make a degenerate "
-                "triangle";
-      return ERROR_DEGENERATE_INSERTION;
+      why = " is, in double precision, at a vertex of the intrinsic triangulation (an input "
+            "vertex or another image): inserting it would make a degenerate triangle";
+      return null_index;
     }
     if(int(id[to].size()) <= v)
       id[to].resize(v + 1, -1);
-    if(v < n[to]) {
-      if(is_merged_id(id[to][v])) {
-        message = "two vertices have the same image (an input vertex of the other model)";
-        return ERROR_INCONSISTENT_VERTEX_IMAGES;
+    if(v < n[to] ? is_merged_id(id[to][v]) : id[to][v] != -1) {
+      why = v < n[to] ? " is the image of another vertex too (an input vertex of the other model)"
+                      : " is the image point of another vertex too";
+      return null_index;
+    }
+    return v;
+  };
+  for(int i = 0; i < n[from]; ++i) {
+    std::string why;
+    int v = insert(images[i], why);
+    // an image that cannot be inserted as given (where an embedding collapsed a region, several
+    // images can coincide) moves toward the centroid of its input face, by a growing fraction
+    // of the face, until it can (Initialization_options::separate_coinciding_images)
+    if(v == null_index && separate && !images[i].is_vertex())
+      for(double t = separation_first_step; t <= separation_last_step && v == null_index; t *= 8) {
+        const Surface_point moved_image = toward_face_centroid(tri[to].input(), images[i], t);
+        std::string ignored;
+        v = insert(moved_image, ignored);
+        if(v != null_index) {
+          images[i] = moved_image;
+          moved[from][i] = 1; // off the image given
+          ++separated;
+        }
       }
+    if(v == null_index) {
+      message = std::string("the image of vertex ") + std::to_string(i) + " of " + model + why;
+      return why.find("degenerate") != std::string::npos ? ERROR_DEGENERATE_INSERTION
+                                                         : ERROR_INCONSISTENT_VERTEX_IMAGES;
+    }
+    if(v < n[to])
       id[to][v] = from == 0 ? merged_id(i, v) : merged_id(v, i);
-    } else {
-      if(id[to][v] != -1) {
-        message = "two vertices have the same image point";
-        return ERROR_INCONSISTENT_VERTEX_IMAGES;
-      }
+    else {
       id[to][v] = plain_id(from, i);
       ++insertions;
     }

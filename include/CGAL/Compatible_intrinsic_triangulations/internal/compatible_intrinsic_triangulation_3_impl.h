@@ -34,11 +34,13 @@ Error_code Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::build_fr
   // Delaunay flips: the two directions touch disjoint data, so that they may run at once
   std::array<Error_code, 2> side_error{{OK, OK}};
   std::array<std::string, 2> side_message;
-  std::array<int, 2> insertions{{0, 0}}, flips{{0, 0}};
+  std::array<int, 2> insertions{{0, 0}}, flips{{0, 0}}, separated{{0, 0}};
   std::array<double, 2> insert_seconds{{0, 0}}, delaunay_seconds{{0, 0}};
   auto insert_and_flip = [&](int from) {
     auto t0 = Clock::now();
-    side_error[from] = c.insert_images(from, images[from], side_message[from], insertions[from]);
+    // m_built_from receives the images moved apart (separate_coinciding_images)
+    side_error[from] = c.insert_images(from, m_built_from[from], options.separate_coinciding_images,
+                                       side_message[from], insertions[from], separated[from]);
     insert_seconds[from] = c.seconds_since(t0);
     if(side_error[from] != OK)
       return;
@@ -54,6 +56,7 @@ Error_code Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::build_fr
       return side_error[s];
     }
   c.stats.insertions = insertions[0] + insertions[1];
+  c.stats.separated_images = separated[0] + separated[1];
   c.stats.delaunay_flips = flips[0] + flips[1];
   c.stats.seconds_insert = insert_seconds[0] + insert_seconds[1];
   c.stats.seconds_delaunay = delaunay_seconds[0] + delaunay_seconds[1];
