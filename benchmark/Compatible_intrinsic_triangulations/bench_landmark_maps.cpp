@@ -6,7 +6,8 @@
 //  "tutte_energy": [A, B], "embedding_energy": [A, B], "min_area_ratio": [A, B],
 //  "matched_landmarks", "landmarks", "landmark_error_mean", "landmark_error_max",
 //  "chordal_map_energy", "distortion_stages", "distortion_stage_kept", "area_weight", "cit_builds",
-//  "cit", "incompatible_edges", "cit_energy", "repair_rounds", "repaired_images", "cit_seconds"},
+//  "cit", "incompatible_edges", "cit_energy", "repair_rounds", "repaired_images",
+//  "separated_images", "cit_seconds"},
 //  ...]}
 //
 // Variants: "tutte" (orbifold Tutte, no conductivity update), "reweighted" (the default
@@ -223,6 +224,7 @@ int main(int argc, char** argv) {
              << ", \"cit_energy\": " << (ec == CIT::OK ? number(cit.energy()) : "null")
              << ", \"repair_rounds\": " << cit.statistics().repair_rounds
              << ", \"repaired_images\": " << cit.statistics().repaired_images
+             << ", \"separated_images\": " << cit.statistics().separated_images
              << ", \"cit_seconds\": " << number(cit_seconds);
         } else {
           os << ", \"message\": \"" << r.message << "\"";

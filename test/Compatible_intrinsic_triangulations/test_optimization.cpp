@@ -981,6 +981,18 @@ TEST_CASE("damaged checkpoints and checkpoints of other inputs are refused", "[o
     REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
     REQUIRE(r.message.find("construction options differ (snap_threshold)") != std::string::npos);
   }
+  // the separation of coinciding images, which the options line does not hold
+  {
+    CIT::Initialization_options io;
+    io.separate_coinciding_images = false;
+    Cit d(p.a, p.b);
+    REQUIRE(d.initialize(p.a_img, p.b_img, io) == CIT::OK);
+    const CIT::Optimization_report r = CIT::optimize(d, resume);
+    INFO(r.message);
+    REQUIRE(r.error == CIT::ERROR_INVALID_CHECKPOINT);
+    REQUIRE(r.message.find("construction options differ (separate_coinciding_images)") !=
+            std::string::npos);
+  }
   // other initial images: those after the three steps
   {
     std::array<std::vector<CIT::Surface_point>, 2> moved;

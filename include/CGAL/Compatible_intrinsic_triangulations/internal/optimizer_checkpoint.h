@@ -45,7 +45,8 @@ auto Optimizer<Cit>::input_fingerprint() const -> Input_fingerprint {
                          {"flip_min_relative_area", o.flip_min_relative_area},
                          {"straight_angle_tolerance", o.straight_angle_tolerance},
                          {"energy_flip_margin", o.energy_flip_margin},
-                         {"patch_repair_rounds", double(o.patch_repair_rounds)}};
+                         {"patch_repair_rounds", double(o.patch_repair_rounds)},
+                         {"separate_coinciding_images", double(o.separate_coinciding_images)}};
   }
   const Optimization_settings& z = m_set;
   f.settings = {{"energy_decrease_threshold", z.energy_decrease_threshold},
@@ -313,7 +314,9 @@ bool Optimizer<Cit>::load_checkpoint(const std::string& file,
   const std::string mismatch = saved.mismatch(m_inputs);
   if(!mismatch.empty())
     return bad("written for other inputs: " + mismatch);
-  Initialization_options o;
+  // the options the options line does not hold are those of the CIT given, which the
+  // fingerprint just compared with the saved ones
+  Initialization_options o = m_cit.initialization_options();
   int anchors = 0;
   if(!(is >> tag >> anchors) || tag != "options" || !read_hex(is, o.snap_threshold) ||
      !read_hex(is, o.zero_weight) || !read_hex(is, o.flip_min_relative_area))
