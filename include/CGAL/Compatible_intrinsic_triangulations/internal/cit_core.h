@@ -176,12 +176,20 @@ public:
     const Vertex_id s = id[side][T(side).source(h)];
     return id[1 - side][T(1 - side).source(2 * e)] == s ? 2 * e : 2 * e + 1;
   }
-  bool is_face_compatible(int side, int f) const {
+  /// the partner halfedges of the three halfedges of face f of `side`, in the face's order;
+  /// false if one of them has none
+  bool partner_halfedges(int side, int f, std::array<int, 3>& g) const {
     const std::array<int, 3> h = T(side).face_halfedges(f);
-    std::array<int, 3> g;
     for(int i = 0; i < 3; ++i)
       if((g[i] = partner_halfedge(side, h[i])) == null_index)
         return false;
+    return true;
+  }
+  /// whether the partners of face f's halfedges form a face of the other model, in the same order
+  bool is_face_compatible(int side, int f) const {
+    std::array<int, 3> g;
+    if(!partner_halfedges(side, f, g))
+      return false;
     const Triangulation& U = T(1 - side);
     return U.next(g[0]) == g[1] && U.next(g[1]) == g[2];
   }
@@ -421,6 +429,8 @@ public:
   /// an inserted vertex, compatible, with the same feasibility in B)
   bool collapse_group(const std::vector<int>& group);
 
+  /// whether the partners of face f's halfedges bound a face of the other model whose
+  /// orientation is reversed (their twins chain in reverse order)
   bool is_face_reversed(int side, int f) const;
 
   int vertex_with_id_like(int from_side, int v, int to_side) const {

@@ -37,11 +37,9 @@ bool Cit_core<LayoutKernel>::collapse_group(const std::vector<int>& group) {
 
 template <class LayoutKernel>
 bool Cit_core<LayoutKernel>::is_face_reversed(int side, int f) const {
-  const std::array<int, 3> h = T(side).face_halfedges(f);
   std::array<int, 3> g;
-  for(int i = 0; i < 3; ++i)
-    if((g[i] = partner_halfedge(side, h[i])) == null_index)
-      return false;
+  if(!partner_halfedges(side, f, g))
+    return false;
   const Triangulation& U = T(1 - side);
   // the twins chain in reverse order
   return U.next(g[0] ^ 1) == (g[2] ^ 1) && U.next(g[2] ^ 1) == (g[1] ^ 1);

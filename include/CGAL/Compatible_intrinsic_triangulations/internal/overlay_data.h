@@ -28,15 +28,8 @@ constexpr double overlay_near_edge_weight = 1e-9;
 // and the projection for a face point of a face of E within overlay_near_edge_weight of E
 inline std::optional<double>
 parameter_near_input_edge(const Triangulation& I, const Surface_point& p, int E) {
-  if(p.is_edge())
-    return p.element == E ? std::optional<double>(p.t()) : std::nullopt;
-  if(p.is_vertex()) {
-    if(I.source(2 * E) == p.element)
-      return 0.0;
-    if(I.target(2 * E) == p.element)
-      return 1.0;
-    return std::nullopt;
-  }
+  if(!p.is_face())
+    return parameter_on_edge(I, p, E);
   for(int h : {2 * E, 2 * E + 1}) {
     if(I.face(h) != p.element)
       continue;

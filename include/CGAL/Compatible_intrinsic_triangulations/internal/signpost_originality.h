@@ -37,16 +37,7 @@ int Signpost_core<LayoutKernel>::input_edge_between(int a, int b, double len) co
 template <class LayoutKernel>
 std::optional<double> Signpost_core<LayoutKernel>::parameter_on_input_edge(const Surface_point& p,
                                                                            int E) const {
-  const Triangulation& I = input();
-  if(p.is_edge())
-    return p.element == E ? std::optional<double>(p.t()) : std::nullopt;
-  if(p.is_vertex()) {
-    if(I.source(2 * E) == p.element)
-      return 0.0;
-    if(I.target(2 * E) == p.element)
-      return 1.0;
-  }
-  return std::nullopt;
+  return parameter_on_edge(input(), p, E);
 }
 
 template <class LayoutKernel>

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -365,6 +366,21 @@ struct Triangulation
     face_halfedge[f] = h0;
   }
 };
+
+/// the parameter along edge E of T (0 at the source of its halfedge 2E, 1 at its target) of a
+/// vertex or edge point p on the closed edge; none for a face point or a point off E
+inline std::optional<double>
+parameter_on_edge(const Triangulation& T, const Surface_point& p, int E) {
+  if(p.is_edge())
+    return p.element == E ? std::optional<double>(p.t()) : std::nullopt;
+  if(p.is_vertex()) {
+    if(T.source(2 * E) == p.element)
+      return 0.0;
+    if(T.target(2 * E) == p.element)
+      return 1.0;
+  }
+  return std::nullopt;
+}
 
 /// expresses point p (vertex, edge or face point of T) as barycentric coordinates of face f
 /// (in the order of the face's halfedges from its reference halfedge); false if p is not in
