@@ -307,9 +307,11 @@ public:
                            int& insertions,
                            int& separated);
   /// the fractions of an input face by which an image is moved toward its centroid when it
-  /// cannot be inserted: from the first, multiplied by 8 until the last
+  /// cannot be inserted: `separation_tries` tries, from the first fraction, each
+  /// `separation_growth` times the one before (1e-9 to about 0.134)
   static constexpr double separation_first_step = 1e-9;
-  static constexpr double separation_last_step = 0.5;
+  static constexpr double separation_growth = 8;
+  static constexpr int separation_tries = 10;
 
   /// restricted intrinsic Delaunay flipping of one model (touches only its data); the flips
   int delaunay(int side) {

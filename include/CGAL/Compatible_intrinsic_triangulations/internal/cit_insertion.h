@@ -59,45 +59,49 @@ Error_code Cit_core<LayoutKernel>::insert_images(int from,
         return ERROR_INCONSISTENT_VERTEX_IMAGES;
       }
   }
-  // inserts p; returns the new vertex, or null (with `why`) if p is, in double precision, an
-  // intrinsic vertex that cannot take it (another image, or an input vertex already merged)
-  auto insert = [&](const Surface_point& p, std::string& why) {
-    const int v = tri[to].insert_input_point(p);
+  // inserts p into `v`; returns OK, or (with `why`) the error code if p is, in double
+  // precision, an intrinsic vertex that cannot take it (another image, or an input vertex
+  // already merged)
+  auto insert = [&](const Surface_point& p, int& v, std::string& why) {
+    v = tri[to].insert_input_point(p);
     if(v == null_index) {
       why = " is, in double precision, at a vertex of the intrinsic triangulation (an input "
             "vertex or another image): inserting it would make a degenerate triangle";
-      return null_index;
+      return ERROR_DEGENERATE_INSERTION;
     }
     if(int(id[to].size()) <= v)
       id[to].resize(v + 1, -1);
     if(v < n[to] ? is_merged_id(id[to][v]) : id[to][v] != -1) {
       why = v < n[to] ? " is the image of another vertex too (an input vertex of the other model)"
                       : " is the image point of another vertex too";
-      return null_index;
+      v = null_index;
+      return ERROR_INCONSISTENT_VERTEX_IMAGES;
     }
-    return v;
+    return OK;
   };
   for(int i = 0; i < n[from]; ++i) {
     std::string why;
-    int v = insert(images[i], why);
+    int v = null_index;
+    const Error_code refusal = insert(images[i], v, why);
     // an image that cannot be inserted as given (where an embedding collapsed a region, several
     // images can coincide) moves toward the centroid of its input face, by a growing fraction
     // of the face, until it can (Initialization_options::separate_coinciding_images)
-    if(v == null_index && separate && !images[i].is_vertex())
-      for(double t = separation_first_step; t <= separation_last_step && v == null_index; t *= 8) {
+    if(v == null_index && separate && !images[i].is_vertex()) {
+      double t = separation_first_step;
+      for(int k = 0; k < separation_tries && v == null_index; ++k, t *= separation_growth) {
         const Surface_point moved_image = toward_face_centroid(tri[to].input(), images[i], t);
         std::string ignored;
-        v = insert(moved_image, ignored);
+        insert(moved_image, v, ignored);
         if(v != null_index) {
           images[i] = moved_image;
           moved[from][i] = 1; // off the image given
           ++separated;
         }
       }
+    }
     if(v == null_index) {
       message = std::string("the image of vertex ") + std::to_string(i) + " of " + model + why;
-      return why.find("degenerate") != std::string::npos ? ERROR_DEGENERATE_INSERTION
-                                                         : ERROR_INCONSISTENT_VERTEX_IMAGES;
+      return refusal;
     }
     if(v < n[to])
       id[to][v] = from == 0 ? merged_id(i, v) : merged_id(v, i);
