@@ -3,11 +3,11 @@
 // Initial maps from landmarks on the SHREC pairs (all pairs of the given models), for three
 // ways of computing them, and whether a CIT builds from each. Prints one JSON document:
 // {"benchmark": "landmark_maps", "results": [{"pair", "variant", "ok", "cones", "seconds",
-//  "tutte_energy": [A, B], "embedding_energy": [A, B], "min_area_ratio": [A, B],
-//  "matched_landmarks", "landmarks", "landmark_error_mean", "landmark_error_max",
-//  "chordal_map_energy", "distortion_stages", "distortion_stage_kept", "area_weight", "cit_builds",
-//  "cit", "incompatible_edges", "cit_energy", "repair_rounds", "repaired_images",
-//  "separated_images", "cit_seconds"},
+//  "copy_seconds" (the meshes copied for the embeddings), "tutte_energy": [A, B],
+//  "embedding_energy": [A, B], "min_area_ratio": [A, B], "matched_landmarks", "landmarks",
+//  "landmark_error_mean", "landmark_error_max", "chordal_map_energy", "distortion_stages",
+//  "distortion_stage_kept", "area_weight", "cit_builds", "cit", "incompatible_edges", "cit_energy",
+//  "repair_rounds", "repaired_images", "separated_images", "cit_seconds"},
 //  ...]}
 //
 // Variants: "tutte" (orbifold Tutte, no conductivity update), "reweighted" (the default
@@ -203,7 +203,8 @@ int main(int argc, char** argv) {
           os << ", \"cones\": [";
           for(std::size_t k = 0; k < r.cones.size(); ++k)
             os << (k ? ", " : "") << r.cones[k];
-          os << "], \"seconds\": " << number(r.seconds) << ", \"tutte_energy\": ["
+          os << "], \"seconds\": " << number(r.seconds)
+             << ", \"copy_seconds\": " << number(r.copy_seconds) << ", \"tutte_energy\": ["
              << number(r.tutte_energy[0]) << ", " << number(r.tutte_energy[1])
              << "], \"embedding_energy\": [" << number(r.embedding_energy[0]) << ", "
              << number(r.embedding_energy[1]) << "], \"min_area_ratio\": ["

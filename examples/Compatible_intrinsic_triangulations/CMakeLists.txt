@@ -8,7 +8,8 @@ function(cit_add_example name)
                                         cit_project_flags)
 endfunction()
 
-set(CIT_EXAMPLES build_cit optimize_map texture_transfer landmarks_to_map signpost_delaunay)
+set(CIT_EXAMPLES build_cit optimize_map texture_transfer landmarks_to_map signpost_delaunay
+                 cit_exact_kernel)
 foreach(example ${CIT_EXAMPLES})
   cit_add_example(${example})
 endforeach()

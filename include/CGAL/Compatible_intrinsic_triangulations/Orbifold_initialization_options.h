@@ -162,6 +162,10 @@ struct Orbifold_initialization_result : Outcome
   double distortion_area_weight = -1;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
+  /// of `seconds`: the copy of both meshes into `Surface_mesh`es of doubles (CGAL's
+  /// `Orbifold_Tutte_parameterizer_3` works on a `Seam_mesh` over a `Surface_mesh`, and the
+  /// embeddings need `double` points), whatever the mesh type and kernel given
+  double copy_seconds = 0;
 };
 
 /// \ingroup PkgCITRef

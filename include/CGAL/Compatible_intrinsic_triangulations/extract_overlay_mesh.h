@@ -189,12 +189,26 @@ extract_overlay_mesh(const Compatible_intrinsic_triangulation_3<TriangleMesh, Tr
 /// \tparam VertexLocationMap a readable property map from vertices of `overlay` to
 ///         `Face_location`s of `tm`
 /// \tparam VertexPointMap a writable property map from vertices of `overlay` to points
-template <class PolygonMesh, class VertexLocationMap, class TriangleMesh, class VertexPointMap>
+/// \param overlay the overlay mesh written by `extract_overlay_mesh()`
+/// \param vertex_locations the location of every vertex of `overlay` on `tm`
+/// \param tm the input mesh (A or B) of those locations
+/// \param positions receives the point of every vertex of `overlay` on `tm`
+/// \param np optional named parameters of `tm`: `vertex_point_map` (the points of `tm`,
+///        default `get(CGAL::vertex_point, tm)`; pass the map `cit` was constructed with)
+template <class PolygonMesh,
+          class VertexLocationMap,
+          class TriangleMesh,
+          class VertexPointMap,
+          class NamedParameters = parameters::Default_named_parameters>
 void compute_overlay_positions(const PolygonMesh& overlay,
                                VertexLocationMap vertex_locations,
                                const TriangleMesh& tm,
-                               VertexPointMap positions) {
-  const auto tm_points = get(CGAL::vertex_point, tm);
+                               VertexPointMap positions,
+                               const NamedParameters& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto tm_points = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                          get_const_property_map(CGAL::vertex_point, tm));
   for(auto v : vertices(overlay))
     put(positions, v, interpolate(get(vertex_locations, v), tm, tm_points));
 }

@@ -11,6 +11,9 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
 #include <chrono>
 #include <cstddef>
 #include <vector>
@@ -95,7 +98,14 @@ Orbifold_stage_assessment assess_cit_build(const Cit& cit, Error_code ec) {
 /// \param options the orbifold options, with the fallback reweighting targets
 /// \param init the CIT construction options (the cones are vertex-to-vertex images, hence
 ///   anchors; set `Initialization_options::fix_anchors` to keep them merged)
-template <class Cit, class TriangleMesh, class ImageMapA, class ImageMapB>
+/// \param np_a, np_b optional named parameters of `a` and of `b`: `vertex_point_map` (default
+///   `get(CGAL::vertex_point, a)`, likewise for `b`); pass the maps `cit` was constructed with
+template <class Cit,
+          class TriangleMesh,
+          class ImageMapA,
+          class ImageMapB,
+          class NamedParametersA = parameters::Default_named_parameters,
+          class NamedParametersB = parameters::Default_named_parameters>
 Landmark_initialization_result
 initialize_from_landmarks(Cit& cit,
                           const TriangleMesh& a,
@@ -105,7 +115,15 @@ initialize_from_landmarks(Cit& cit,
                           ImageMapA a_to_b,
                           ImageMapB b_to_a,
                           const Orbifold_initialization_options& options = {},
-                          const Initialization_options& init = {}) {
+                          const Initialization_options& init = {},
+                          const NamedParametersA& np_a = parameters::default_values(),
+                          const NamedParametersB& np_b = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm_a = choose_parameter(get_parameter(np_a, internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, a));
+  const auto vpm_b = choose_parameter(get_parameter(np_b, internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, b));
   typedef std::chrono::steady_clock Clock;
   const auto t0 = Clock::now();
   Landmark_initialization_result result;
@@ -119,9 +137,8 @@ initialize_from_landmarks(Cit& cit,
     return assess_cit_build(cit, result.cit_status);
   };
   auto images = [&](const Orbifold_initialization_options& o) {
-    return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o,
-                                           get(CGAL::vertex_point, a), get(CGAL::vertex_point, b),
-                                           build);
+    return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, vpm_a,
+                                           vpm_b, build);
   };
   result.orbifold = images(options);
   result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;
@@ -180,8 +197,8 @@ initialize_from_landmarks(Cit& cit,
     o.minimize_distortion = false;
     const std::size_t builds = result.cit_builds, retries = result.cone_retries;
     const Orbifold_initialization_result minimized = result.orbifold;
-    result =
-        initialize_from_landmarks(cit, a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, init);
+    result = initialize_from_landmarks(cit, a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, init,
+                                       np_a, np_b);
     if(!result.orbifold.ok()) // the maps keep the last minimized images
       result.orbifold = minimized;
     result.distortion_minimization_abandoned = true;

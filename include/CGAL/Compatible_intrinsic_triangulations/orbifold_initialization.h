@@ -117,6 +117,7 @@ compute_orbifold_initial_images(const TriangleMesh& a,
     copied = O::copy_mesh(b, vpm_b, pm[1]);
     if(!copied)
       return fail(copied.error, "mesh B: " + copied.message);
+    r.copy_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
   // landmarks

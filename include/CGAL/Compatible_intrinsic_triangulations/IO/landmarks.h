@@ -7,8 +7,10 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
 
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/property_map.h>
 
@@ -74,12 +76,18 @@ struct Landmark_read_result : Outcome
 /// hint if the neighbouring index (1-based file) matches instead. Duplicates are not checked here
 /// (`compute_orbifold_initial_images()` rejects them).
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` whose vertex points are read with
-///   `get(CGAL::vertex_point, mesh)`
-template <class TriangleMesh>
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param filename the landmark file
+/// \param mesh the mesh whose vertices the landmarks are
+/// \param coordinate_tolerance the largest mismatch of `.vts` coordinates, relative to the
+///   bounding-box diagonal of `mesh`
+/// \param np optional named parameters: `vertex_point_map` (the points `.vts` coordinates are
+///   compared with, default `get(CGAL::vertex_point, mesh)`)
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Landmark_read_result read_landmarks(const std::string& filename,
                                     const TriangleMesh& mesh,
-                                    double coordinate_tolerance = 1e-4) {
+                                    double coordinate_tolerance = 1e-4,
+                                    const NamedParameters& np = parameters::default_values()) {
   Landmark_read_result r;
   std::ifstream in(filename);
   if(!in) {
@@ -94,7 +102,9 @@ Landmark_read_result read_landmarks(const std::string& filename,
   };
   std::vector<std::array<double, 3>> pts;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  const auto vpm = get(CGAL::vertex_point, mesh);
+  const auto vpm =
+      parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, mesh));
   for(auto v : vertices(mesh)) {
     const auto& p = get(vpm, v);
     std::array<double, 3> q = {CGAL::to_double(p.x()), CGAL::to_double(p.y()),

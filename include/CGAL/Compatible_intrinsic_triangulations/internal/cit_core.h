@@ -359,12 +359,21 @@ public:
   /// incompatible edge, have no interior vertex and one simple boundary loop
   std::vector<Flat_polygon> flat_polygons(int side) const;
 
+  /// the smallest sine of the angle at which a fan apex of FlipFlatPolygon may see a boundary
+  /// edge: the fan triangle (apex, edge) must be counterclockwise by the exact orientation
+  /// predicate (validity) and have this sine at the apex (quality: the layout's doubles carry
+  /// rounding errors of their own, so a nearly straight corner would give a sliver whose
+  /// orientation the intrinsic lengths do not support)
+  static constexpr double fan_apex_min_sine = 1e-5;
+
   /// whether boundary vertex k sees every boundary edge strictly counterclockwise (exact
-  /// orientation predicates, and an angular margin as a quality bound)
+  /// orientation predicates, and the margin `fan_apex_min_sine` as a quality bound)
   bool sees_whole_polygon(const Flat_polygon& F, std::size_t k) const;
 
-  /// flips the interior edges of a polygon until they all end at vertex c; false if stuck
-  bool fan_to(int side, const std::vector<int>& interior_edges, int c);
+  /// flips the interior edges of a polygon until they all end at vertex c; false if stuck. The
+  /// flipped edges are appended to `flipped`, in order (flipping them again in reverse order
+  /// restores the polygon's triangulation)
+  bool fan_to(int side, const std::vector<int>& interior_edges, int c, std::vector<int>& flipped);
 
   /// FlipFlatPolygon: a non-compatible disk whose boundary agrees on both models is
   /// re-triangulated in both as a fan from a boundary vertex that sees the whole polygon in

@@ -11,6 +11,9 @@
 
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_core.h>
 
+#include <array>
+#include <vector>
+
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
@@ -93,14 +96,17 @@ bool Cit_core<LayoutKernel>::sees_whole_polygon(const Flat_polygon& F, std::size
     if(!Tri::left_turn(c, p, q))
       return false;
     const Vec2 a = p - c, b = q - c;
-    if(cross(a, b) / (a.norm() * b.norm()) <= 1e-5)
+    if(cross(a, b) / (a.norm() * b.norm()) <= fan_apex_min_sine)
       return false;
   }
   return true;
 }
 
 template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::fan_to(int side, const std::vector<int>& interior_edges, int c) {
+bool Cit_core<LayoutKernel>::fan_to(int side,
+                                    const std::vector<int>& interior_edges,
+                                    int c,
+                                    std::vector<int>& flipped_edges) {
   const Triangulation& t = T(side);
   for(;;) {
     bool all_good = true, flipped = false;
@@ -109,8 +115,10 @@ bool Cit_core<LayoutKernel>::fan_to(int side, const std::vector<int>& interior_e
         continue;
       all_good = false;
       const int k = t.target(t.next(2 * e)), l = t.target(t.next(2 * e + 1));
-      if((k == c || l == c) && flip_if_flippable(side, e))
+      if((k == c || l == c) && flip_if_flippable(side, e)) {
         flipped = true;
+        flipped_edges.push_back(e);
+      }
     }
     if(all_good)
       return true;
@@ -139,8 +147,15 @@ int Cit_core<LayoutKernel>::flip_flat_polygons() {
     for(std::size_t k = 0; k < A.boundary.size(); ++k) {
       if(!sees_whole_polygon(A, k) || !sees_whole_polygon(B, k))
         continue;
-      if(fan_to(0, A.interior_edges, A.boundary[k]) && fan_to(1, B.interior_edges, B.boundary[k]))
+      std::array<std::vector<int>, 2> flipped;
+      if(fan_to(0, A.interior_edges, A.boundary[k], flipped[0]) &&
+         fan_to(1, B.interior_edges, B.boundary[k], flipped[1]))
         break;
+      // a side that could not be fanned: both sides are rolled back, so that a polygon that no
+      // apex fans on both sides keeps the triangulations it had
+      for(int s = 0; s < 2; ++s)
+        for(auto e = flipped[std::size_t(s)].rbegin(); e != flipped[std::size_t(s)].rend(); ++e)
+          do_flip(s, *e);
     }
   }
   const int flips = int(flip_counter - before);
