@@ -38,6 +38,14 @@ struct Trace_result
 class Geodesic_tracer
 {
 public:
+  /// a trace that enters a face across an edge must move into the face: its barycentric step
+  /// toward the opposite corner is raised to at least this fraction of the step's size (the
+  /// direction, rotated into the new face's frame, can point back along the edge by rounding)
+  static constexpr double min_inward_step = 1e-12;
+  /// the direction of a trace across an edge, in radians from the edge, is kept within
+  /// [min_crossing_angle, pi - min_crossing_angle], so that it enters the next face
+  static constexpr double min_crossing_angle = 1e-12;
+
   explicit Geodesic_tracer(const Triangulation& t)
     : T(t) {}
 
@@ -228,8 +236,8 @@ private:
         const int o = (entry.index + 2) % 3; // corner opposite to the entry halfedge
         hittable[o] = false;
         const double scale = std::abs(delta[0]) + std::abs(delta[1]) + std::abs(delta[2]);
-        if(delta[o] < 1e-12 * scale) {
-          const double fix = 1e-12 * scale - delta[o];
+        if(delta[o] < min_inward_step * scale) {
+          const double fix = min_inward_step * scale - delta[o];
           delta[o] += fix;
           const int a = (o + 1) % 3, bb = (o + 2) % 3;
           delta[a] -= 0.5 * fix;
@@ -299,7 +307,7 @@ private:
       b[j] = t;                 // source of g = target of h
       b[(j + 1) % 3] = 1.0 - t; // target of g = source of h
       double rel_g = standardize_angle(rel + pi, two_pi);
-      rel_g = std::clamp(rel_g, 1e-12, pi - 1e-12);
+      rel_g = std::clamp(rel_g, min_crossing_angle, pi - min_crossing_angle);
       dir = halfedge_angle_in_face(cg, j) + rel_g;
       f = fg;
       length = left;
