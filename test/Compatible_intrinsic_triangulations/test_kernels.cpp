@@ -81,9 +81,24 @@ double polygon_area(const Overlay& overlay,
   return 0.5 * std::sqrt(twice.squared_length());
 }
 
+// appends to `out` the coordinates of the image of every vertex of `source` (`images`, locations
+// on `target`, whose points are `target_points`)
+template <class Mesh, class Images, class Points>
+void append_image_points(const Mesh& source,
+                         const Images& images,
+                         const Mesh& target,
+                         const Points& target_points,
+                         std::vector<double>& out) {
+  for(auto v : vertices(source)) {
+    const auto p = CIT::interpolate(images.at(v), target, target_points);
+    for(int k = 0; k < 3; ++k)
+      out.push_back(CGAL::to_double(p[k]));
+  }
+}
+
 // copies the reference pair (meshes and images) into meshes of type `Mesh` (points converted to
 // its kernel), builds a CIT, optimizes three steps, extracts the overlay, writes and reads the
-// built images back; `np` are the named parameters of both meshes (their vertex point maps)
+// built images back; `point_map_of` gives the vertex point map of each copied mesh
 template <class Mesh, class PointMapMaker>
 Pipeline_figures
 run_pipeline(const cit_test::Pair& reference, const std::string& tag, PointMapMaker point_map_of) {
@@ -133,6 +148,7 @@ run_pipeline(const cit_test::Pair& reference, const std::string& tag, PointMapMa
   auto vpm_a = point_map_of(m[0]);
   auto vpm_b = point_map_of(m[1]);
   boost::associative_property_map<Image_table> a_to_b(tables[0]), b_to_a(tables[1]);
+  typedef boost::associative_property_map<Image_table> Image_map;
 
   Pipeline_figures z;
   Cit cit(m[0], m[1], CGAL::parameters::vertex_point_map(vpm_a),
@@ -150,15 +166,13 @@ run_pipeline(const cit_test::Pair& reference, const std::string& tag, PointMapMa
   REQUIRE(report.ok());
   z.final_energy = cit.energy();
   // the built images (the optimized map)
-  Image_table built_ab, built_ba;
-  std::size_t i = 0;
-  for(vertex_descriptor v : vertices(m[0]))
-    built_ab[v] = cit.built_image(0, typename Cit::Index(i++));
-  i = 0;
-  for(vertex_descriptor v : vertices(m[1]))
-    built_ba[v] = cit.built_image(1, typename Cit::Index(i++));
-  REQUIRE(cit.is_valid(boost::associative_property_map<Image_table>(built_ab),
-                       boost::associative_property_map<Image_table>(built_ba)));
+  std::array<Image_table, 2> built_images;
+  for(int s = 0; s < 2; ++s) {
+    std::size_t i = 0;
+    for(vertex_descriptor v : vertices(m[s]))
+      built_images[s][v] = cit.built_image(s, typename Cit::Index(i++));
+  }
+  REQUIRE(cit.is_valid(Image_map(built_images[0]), Image_map(built_images[1])));
 
   // the overlay, its polygons measured on A (the point map written) and on B
   // (compute_overlay_positions() from the locations on B)
@@ -178,36 +192,19 @@ run_pipeline(const cit_test::Pair& reference, const std::string& tag, PointMapMa
     z.overlay_area_b += polygon_area(overlay, f, on_b_points);
   }
 
-  // the built images, written and read back: the same CIT
-  for(vertex_descriptor v : vertices(m[0])) { // the built images as points
-    const auto p = CIT::interpolate(built_ab.at(v), m[1], vpm_b);
-    for(int k = 0; k < 3; ++k)
-      z.built_points.push_back(CGAL::to_double(p[k]));
+  // the built images as points, then written and read back: the same CIT
+  append_image_points(m[0], built_images[0], m[1], vpm_b, z.built_points);
+  append_image_points(m[1], built_images[1], m[0], vpm_a, z.built_points);
+  std::array<Image_table, 2> read;
+  for(int s = 0; s < 2; ++s) {
+    const std::string file = "kernels_" + tag + (s == 0 ? "_AtoB.txt" : "_BtoA.txt");
+    REQUIRE(CIT::IO::write_vertex_images(file, m[s], m[1 - s], Image_map(built_images[s])).ok());
+    REQUIRE(CIT::IO::read_vertex_images(file, m[s], m[1 - s], Image_map(read[s])).ok());
   }
-  for(vertex_descriptor v : vertices(m[1])) {
-    const auto p = CIT::interpolate(built_ba.at(v), m[0], vpm_a);
-    for(int k = 0; k < 3; ++k)
-      z.built_points.push_back(CGAL::to_double(p[k]));
-  }
-  const std::string ab = "kernels_" + tag + "_AtoB.txt", ba = "kernels_" + tag + "_BtoA.txt";
-  REQUIRE(CIT::IO::write_vertex_images(ab, m[0], m[1],
-                                       boost::associative_property_map<Image_table>(built_ab))
-              .ok());
-  REQUIRE(CIT::IO::write_vertex_images(ba, m[1], m[0],
-                                       boost::associative_property_map<Image_table>(built_ba))
-              .ok());
-  Image_table read_ab, read_ba;
-  REQUIRE(CIT::IO::read_vertex_images(ab, m[0], m[1],
-                                      boost::associative_property_map<Image_table>(read_ab))
-              .ok());
-  REQUIRE(CIT::IO::read_vertex_images(ba, m[1], m[0],
-                                      boost::associative_property_map<Image_table>(read_ba))
-              .ok());
   Cit again(m[0], m[1], CGAL::parameters::vertex_point_map(vpm_a),
             CGAL::parameters::vertex_point_map(vpm_b));
-  REQUIRE(again.initialize(boost::associative_property_map<Image_table>(read_ab),
-                           boost::associative_property_map<Image_table>(read_ba),
-                           cit.initialization_options()) == CIT::OK);
+  REQUIRE(again.initialize(Image_map(read[0]), Image_map(read[1]), cit.initialization_options()) ==
+          CIT::OK);
   z.reread_energy = again.energy();
   return z;
 }
@@ -241,16 +238,8 @@ std::vector<double> landmark_map(const Inexact_mesh& a,
   REQUIRE(r.ok());
   REQUIRE(cit.is_valid(a_to_b, b_to_a));
   std::vector<double> z(1, cit.energy());
-  for(vertex_descriptor v : vertices(m[0])) {
-    const auto p = CIT::interpolate(ta.at(v), m[1], vpm_b);
-    for(int k = 0; k < 3; ++k)
-      z.push_back(CGAL::to_double(p[k]));
-  }
-  for(vertex_descriptor v : vertices(m[1])) {
-    const auto p = CIT::interpolate(tb.at(v), m[0], vpm_a);
-    for(int k = 0; k < 3; ++k)
-      z.push_back(CGAL::to_double(p[k]));
-  }
+  append_image_points(m[0], ta, m[1], vpm_b, z);
+  append_image_points(m[1], tb, m[0], vpm_a, z);
   return z;
 }
 
