@@ -4,7 +4,9 @@
 // {"benchmark": "optimize", "results": [{"case", "faces_a", "faces_b", "steps", "status",
 //  "energy_initial", "energy_final", "step_seconds_median", "cit_builds_per_step_median",
 //  "cit_builds", "cit_builds_failed" (totals; failed: trials without a CIT),
-//  "seconds"}, ...]}.
+//  "build_seconds" (the first CIT construction), "seconds"}, ...]}.
+// The vase runs twice: "vase" on Surface_mesh<EPICK::Point_3> and "vase_epeck" on
+// Surface_mesh<EPECK::Point_3> (the same doubles; the cost of exact input points).
 //
 // Usage: bench_optimize [--data-dir DIR] [--steps N] [--threads T] [--sizes 50000]
 //   --steps: accepted steps per case (default 20; 0: until converged)
@@ -19,9 +21,12 @@
 #include "bench_common.h"
 
 #include <iomanip>
+#include <vector>
 
 #include <CGAL/Compatible_intrinsic_triangulations/optimize.h>
 #include <cit_support/demo_pairs.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 using namespace cit_bench;
 
@@ -35,13 +40,57 @@ int history_size = 5;
 double energy_threshold = 1e-5;
 double energy_flip_margin = CIT::Optimization_settings().final_energy_flip_margin;
 
-void run(
-    const std::string& name, const Mesh& a, const Mesh& b, Image_map ai, Image_map bi, int steps) {
-  Cit cit(a, b);
+typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+typedef CGAL::Surface_mesh<EK::Point_3> Exact_mesh;
+typedef CIT::Compatible_intrinsic_triangulation_3<Exact_mesh> Exact_cit;
+typedef Exact_mesh::Property_map<Exact_mesh::Vertex_index, Exact_cit::Face_location>
+    Exact_image_map;
+
+// copies `in` into `out` vertex by vertex and face by face: the indices are kept, and so is the
+// first corner of every face (source(halfedge(f)), which the weights of a location start from)
+void copy_to_exact(const Mesh& in, Exact_mesh& out) {
+  for(auto v : vertices(in)) {
+    const K::Point_3& p = in.point(v);
+    out.add_vertex(EK::Point_3(p.x(), p.y(), p.z()));
+  }
+  for(auto f : faces(in)) {
+    std::vector<Exact_mesh::Vertex_index> c;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, in), in))
+      c.push_back(Exact_mesh::Vertex_index(std::size_t(target(h, in))));
+    const Exact_mesh::Face_index g = out.add_face(c);
+    if(std::size_t(source(halfedge(g, out), out)) != std::size_t(source(halfedge(f, in), in))) {
+      std::cerr << "bench_optimize: the EPECK copy does not keep the first corner of a face\n";
+      std::exit(EXIT_FAILURE);
+    }
+  }
+}
+
+Exact_image_map copy_images(const Mesh& source, Image_map images, Exact_mesh& copy) {
+  Exact_image_map out =
+      copy.add_property_map<Exact_mesh::Vertex_index, Exact_cit::Face_location>("v:image").first;
+  for(auto v : vertices(source)) {
+    const Cit::Face_location& l = images[v];
+    out[Exact_mesh::Vertex_index(std::size_t(v))] =
+        Exact_cit::Face_location(Exact_mesh::Face_index(std::size_t(l.first)),
+                                 {{EK::FT(l.second[0]), EK::FT(l.second[1]), EK::FT(l.second[2])}});
+  }
+  return out;
+}
+
+template <class Cit_type, class Mesh_type, class Images>
+void run(const std::string& name,
+         const Mesh_type& a,
+         const Mesh_type& b,
+         Images ai,
+         Images bi,
+         int steps) {
+  Cit_type cit(a, b);
+  const auto t_build = std::chrono::steady_clock::now();
   if(cit.initialize(ai, bi) != CIT::OK) {
     std::cerr << name << ": no CIT (" << cit.message() << ")\n";
     return;
   }
+  const double build_seconds = seconds_since(t_build);
   CIT::Optimization_settings s;
   s.max_steps = steps > 0 ? steps : -1;
   s.threads = threads;
@@ -88,7 +137,8 @@ void run(
      << ", \"stage_seconds\": {\"derivatives\": " << rep.derivative_seconds
      << ", \"directions\": " << rep.direction_seconds
      << ", \"line_searches\": " << rep.line_search_seconds
-     << ", \"transport\": " << rep.transport_seconds << "}, \"seconds\": " << rep.seconds << "}";
+     << ", \"transport\": " << rep.transport_seconds << "}, \"build_seconds\": " << build_seconds
+     << ", \"seconds\": " << rep.seconds << "}";
   results.push_back(os.str());
 }
 
@@ -117,8 +167,13 @@ int main(int argc, char** argv) {
   {
     Mesh a, b;
     Image_map ai, bi;
-    if(load_vase(o.data_dir, a, b, ai, bi))
-      run("vase", a, b, ai, bi, steps);
+    if(load_vase(o.data_dir, a, b, ai, bi)) {
+      run<Cit>("vase", a, b, ai, bi, steps);
+      Exact_mesh ea, eb;
+      copy_to_exact(a, ea);
+      copy_to_exact(b, eb);
+      run<Exact_cit>("vase_epeck", ea, eb, copy_images(a, ai, eb), copy_images(b, bi, ea), steps);
+    }
   }
   for(int n : o.sizes) {
     Mesh a, b;
@@ -127,7 +182,7 @@ int main(int argc, char** argv) {
     CIT::Demo_pair_options dp;
     dp.target_faces = std::size_t(n);
     CIT::make_demo_pair_genus1(a, b, ai, bi, dp);
-    run("demo_genus1_" + std::to_string(n), a, b, ai, bi, steps);
+    run<Cit>("demo_genus1_" + std::to_string(n), a, b, ai, bi, steps);
   }
   print_results("optimize", results);
   return EXIT_SUCCESS;

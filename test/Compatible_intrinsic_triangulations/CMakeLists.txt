@@ -22,6 +22,13 @@ cit_add_test(test_signpost)
 cit_add_test(test_tracing)
 cit_add_test(test_vertex_images)
 cit_add_test(test_kernels)
+cit_add_test(test_traits)
+# a traits class missing a member of the concept must be refused by the package's static_assert
+add_test(NAME traits:missing_member_refused
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/traits_missing_member.cpp
+                 -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/test_traits_missing_member.cmake)
 cit_add_test(test_generators)
 cit_add_test(test_compatible)
 cit_add_test(test_demo_pairs)

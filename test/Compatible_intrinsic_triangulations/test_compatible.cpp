@@ -405,6 +405,102 @@ TEST_CASE("FlipFlatPolygon re-triangulates a polygon that differs in B", "[compa
   REQUIRE(tested >= 10);
 }
 
+TEST_CASE("FlipFlatPolygon on flattened polygons with straight corners", "[compatible]") {
+  // A box made of flat grid squares (the box sphere's lattice, not projected on the sphere):
+  // on B, the two diagonals of two adjacent squares of one side and the grid edge between them
+  // are flipped, so that the polygon to re-triangulate is the 2 x 1 rectangle, whose two middle
+  // boundary vertices are straight corners (180 degrees, up to the rounding of the layout). The
+  // fan apex must see the whole polygon: from a rectangle corner the side through a straight
+  // corner is collinear, so it can only be a straight corner, decided by the orientation
+  // predicate on a layout that is straight within rounding.
+  namespace G = CIT::internal::generators;
+  const std::array<std::size_t, 3> k{{4, 4, 4}};
+  G::Soup soup = G::box_sphere_soup(k);
+  for(auto& p : soup.points) { // back onto the box: flat sides
+    const double m = std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+    for(double& c : p)
+      c /= m;
+  }
+  Mesh a;
+  G::fill_mesh(soup, a);
+  Mesh b = a;
+  auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+  auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
+  for(auto v : vertices(a)) {
+    a_img[v] = vertex_location(b, v);
+    b_img[v] = vertex_location(a, v);
+  }
+  Cit base(a, b);
+  CIT::Initialization_options io;
+  io.fix_anchors = true;
+  REQUIRE(base.initialize(a_img, b_img, io) == CIT::OK);
+  // the vertex at lattice point (1, y, z) of the high x side, by position
+  const auto warp = [](std::size_t i, std::size_t n) {
+    return std::tan(CGAL_PI / 4. * (2. * double(i) / double(n) - 1.));
+  };
+  const auto lattice_vertex = [&](std::size_t s, std::size_t t) {
+    const K::Point_3 q(1., warp(s, k[1]), warp(t, k[2]));
+    for(auto v : vertices(a)) {
+      const K::Point_3& p = a.point(v);
+      const double scale = std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
+      if(CGAL::squared_distance(p, q) <= 1e-20 * scale)
+        return v;
+    }
+    return Mesh::null_vertex();
+  };
+  const auto edge_index = [&](Mesh::Vertex_index u, Mesh::Vertex_index w) {
+    const auto h = halfedge(u, w, a);
+    return h.second ? int(std::size_t(edge(h.first, a))) : -1;
+  };
+  int tested = 0, repeated = 0;
+  std::vector<std::vector<int>> fans; // the edges made by each case of the first run
+  for(int run = 0; run < 2; ++run) {
+    for(std::size_t s = 0; s + 2 <= k[1]; ++s)
+      for(std::size_t t = 0; t + 1 <= k[2]; ++t) {
+        // squares (s, t) and (s + 1, t); the grid edge between them is (s + 1, t)-(s + 1, t + 1)
+        const Mesh::Vertex_index p00 = lattice_vertex(s, t), p10 = lattice_vertex(s + 1, t),
+                                 p20 = lattice_vertex(s + 2, t), p01 = lattice_vertex(s, t + 1),
+                                 p11 = lattice_vertex(s + 1, t + 1),
+                                 p21 = lattice_vertex(s + 2, t + 1);
+        REQUIRE(p00 != Mesh::null_vertex());
+        REQUIRE(p21 != Mesh::null_vertex());
+        const int d1 = std::max(edge_index(p00, p11), edge_index(p10, p01));
+        const int d2 = std::max(edge_index(p10, p21), edge_index(p20, p11));
+        const int shared = edge_index(p10, p11);
+        REQUIRE(d1 >= 0);
+        REQUIRE(d2 >= 0);
+        REQUIRE(shared >= 0);
+        Cit cit = base;
+        auto& c = cit.core();
+        if(!c.flippable(1, d1))
+          continue;
+        c.do_flip(1, d1);
+        if(!c.flippable(1, d2))
+          continue;
+        c.do_flip(1, d2);
+        if(!c.flippable(1, shared))
+          continue;
+        c.do_flip(1, shared);
+        REQUIRE(c.count_incompatible_edges() == 3);
+        REQUIRE(c.flip_flat_polygons() > 0);
+        REQUIRE(c.count_incompatible_edges() == 0);
+        for(int side = 0; side < 2; ++side)
+          REQUIRE(c.tri[side].is_valid());
+        std::vector<int> made;
+        for(int e : {d1, d2, shared})
+          for(int side = 0; side < 2; ++side)
+            made.push_back(c.T(side).target(2 * e) * 100000 + c.T(side).source(2 * e));
+        if(run == 0)
+          fans.push_back(made);
+        else
+          CHECK(made == fans.at(std::size_t(repeated++)));
+        ++tested;
+      }
+  }
+  REQUIRE(tested >= 12); // at least 6 rectangles, twice
+  CHECK(repeated * 2 == tested);
+}
+
 TEST_CASE("merge patterns resolve an inconsistent vertex pair", "[compatible]") {
   // identical meshes and identity images, except that vertex k of A and vertex k of B are both
   // mapped to the same point inside one face next to k: the pair is "inconsistent" (a local

@@ -286,8 +286,8 @@ TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
     // A -> B -> A through the embeddings is the identity away from collapsed regions
     {
       O::Plain_mesh pm[2];
-      REQUIRE(O::copy_mesh(a.mesh, get(CGAL::vertex_point, a.mesh), pm[0]).ok());
-      REQUIRE(O::copy_mesh(b.mesh, get(CGAL::vertex_point, b.mesh), pm[1]).ok());
+      REQUIRE(O::copy_mesh(a.mesh, get(CGAL::vertex_point, a.mesh), Cit::Traits(), pm[0]).ok());
+      REQUIRE(O::copy_mesh(b.mesh, get(CGAL::vertex_point, b.mesh), Cit::Traits(), pm[1]).ok());
       O::Embedding emb[2];
       const Shrec* sh[2] = {&a, &b};
       // the embeddings of the images used (a fallback may have lowered the reweighting target)

@@ -70,13 +70,15 @@ V3 position(const Cit& cit, int s, const Loc& l) {
   return cit.triangulation(s).position(cit.triangulation(s).to_surface_point(l));
 }
 
-// all checks of the overlay of a built CIT
-void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* name) {
-  INFO(name << ": " << cit.overlay_message());
-  REQUIRE(cit.overlay_status() == CIT::OK);
-  const CIT::internal::Overlay_data& d = cit.overlay().data;
+// the tiling of overlay data `d` of `cit`: polygon areas on each side sum to the surface areas,
+// every polygon is oriented in its input face on both sides and convex; returns the smallest
+// polygon area of each side
+std::array<double, 2> check_tiling(const Cit& cit,
+                                   const CIT::internal::Overlay_data& d,
+                                   const Mesh& a,
+                                   const Mesh& b,
+                                   const char* name) {
   const double area[2] = {mesh_area(a), mesh_area(b)};
-  const double diag[2] = {diagonal(a), diagonal(b)};
 
   // ---- tiling: polygon areas on each side, orientation in their input face, convexity in
   // their intrinsic face
@@ -119,13 +121,23 @@ void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* nam
   WARN(name << ": " << d.number_of_polygons() << " polygons, " << d.number_of_vertices()
             << " overlay vertices; area A " << sum[0] << " / " << area[0] << ", B " << sum[1]
             << " / " << area[1] << "; smallest polygon area " << min_signed[0] << " / "
-            << min_signed[1] << "; worst convexity turn " << worst_convexity << "; built in "
-            << cit.overlay_seconds() << " s");
+            << min_signed[1] << "; worst convexity turn " << worst_convexity);
   for(int s = 0; s < 2; ++s) {
     REQUIRE(std::abs(sum[s] - area[s]) <= 1e-9 * area[s]);
     REQUIRE(min_signed[s] >= -1e-12 * area[s]);
   }
   REQUIRE(worst_convexity >= -1e-9);
+  return {{min_signed[0], min_signed[1]}};
+}
+
+// all checks of the overlay of a built CIT
+void check_overlay(const Cit& cit, const Mesh& a, const Mesh& b, const char* name) {
+  INFO(name << ": " << cit.overlay_message());
+  REQUIRE(cit.overlay_status() == CIT::OK);
+  const CIT::internal::Overlay_data& d = cit.overlay().data;
+  const double area[2] = {mesh_area(a), mesh_area(b)};
+  const double diag[2] = {diagonal(a), diagonal(b)};
+  check_tiling(cit, d, a, b, name);
 
   // ---- the overlay mesh: closed, same Euler characteristic as the inputs
   Mesh overlay;
@@ -501,6 +513,60 @@ void move_images_near_edges(Mesh& m,
   }
 }
 
+// moves every third image that lies near a corner of its face to within `distance` (in
+// barycentric weight) of that corner: weights (1 - 2 distance, distance, distance)
+void move_images_near_vertices(Mesh& m,
+                               Mesh::Property_map<Mesh::Vertex_index, Loc> images,
+                               double distance) {
+  int i = 0;
+  for(auto v : m.vertices()) {
+    if(i++ % 3 != 1)
+      continue;
+    Loc l = images[v];
+    int k = 0;
+    for(int j = 1; j < 3; ++j)
+      if(l.second[j] > l.second[k])
+        k = j;
+    if(l.second[k] < 0.9)
+      continue;
+    for(int j = 0; j < 3; ++j)
+      l.second[j] = j == k ? 1 - 2 * distance : distance;
+    images[v] = l;
+  }
+}
+
+TEST_CASE("overlay of images within rounding of input vertices", "[overlay]") {
+  // An image 1e-12 or 1e-14 (in barycentric weight) from a vertex of its face: without the
+  // snapping of small weights (zero_weight 0) it is a distinct point a rounding away from that
+  // vertex (which the construction may merge with it, see snap_threshold); with the default
+  // snapping it is the vertex. Either way the CIT must be valid, the overlay a tiling, and two
+  // builds must agree.
+  for(int genus = 0; genus < 2; ++genus)
+    for(double distance : {1e-12, 1e-14}) {
+      Pair p;
+      make_generated_pair(p, 4000, genus);
+      move_images_near_vertices(p.a, p.a_img, distance);
+      move_images_near_vertices(p.b, p.b_img, distance);
+      INFO("genus " << genus << ", distance " << distance);
+      CIT::Initialization_options exact;
+      exact.zero_weight = 0;
+      for(const CIT::Initialization_options& io : {exact, CIT::Initialization_options()}) {
+        Cit cit(p.a, p.b);
+        const CIT::Error_code built = cit.initialize(p.a_img, p.b_img, io);
+        INFO(cit.message() << (io.zero_weight == 0 ? " (no snapping)" : " (snapping)"));
+        REQUIRE(built == CIT::OK);
+        REQUIRE(cit.is_valid(p.a_img, p.b_img));
+        check_tiling(cit, cit.overlay().data, p.a, p.b, "images near vertices");
+        Mesh overlay;
+        check_overlay_tiling(cit, p.a, p.b, overlay);
+        Cit again(p.a, p.b);
+        REQUIRE(again.initialize(p.a_img, p.b_img, io) == CIT::OK);
+        CHECK(again.energy() == cit.energy());
+        CHECK(again.overlay().data.number_of_polygons() == cit.overlay().data.number_of_polygons());
+      }
+    }
+}
+
 TEST_CASE("overlay of images within rounding of input edges", "[overlay]") {
   // The traces from such a vertex cross the input edge at once, so that a crossing lies within
   // rounding of a corner of the intrinsic face: the corner opposite the crossing's side pairs
@@ -509,7 +575,7 @@ TEST_CASE("overlay of images within rounding of input edges", "[overlay]") {
   // polygon has fewer than three corners", "lies in two input faces", "the image of an input
   // edge is not connected").
   for(int genus = 0; genus < 2; ++genus)
-    for(double distance : {1e-9, 1e-11}) {
+    for(double distance : {1e-9, 1e-11, 1e-14}) {
       Pair p;
       make_generated_pair(p, 4000, genus);
       move_images_near_edges(p.a, p.a_img, distance);
@@ -701,4 +767,149 @@ TEST_CASE("images moved inside a CIT keep it valid and its overlay a tiling", "[
   std::memcpy(&damaged[sizeof(std::uint64_t)], &huge, sizeof huge);
   std::istringstream bad(damaged);
   REQUIRE_FALSE(refused.read_state(bad, built, next.initialization_options()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Near ties (issue 19, parts 3 and 4)
+
+namespace {
+
+// B = A split 1-to-4 at its edge midpoints: the same surface, B's edges along A's. The map is
+// the identity: A's vertices on B's vertices, B's on A's vertices and edge midpoints. Every
+// intrinsic edge flipped across an edge of A then crosses that edge on A and the half of it
+// that is an edge of B on B at the same point, up to the rounding of two traces on different
+// surfaces: A- and B-crossings within about 1e-15 of each other along the edge.
+void make_subdivided_pair(Pair& p, std::size_t target_faces) {
+  Pair generated;
+  make_generated_pair(generated, target_faces, 1);
+  for(auto v : vertices(generated.a))
+    p.a.add_vertex(generated.a.point(v));
+  for(auto f : faces(generated.a)) {
+    std::vector<Mesh::Vertex_index> c;
+    for(auto v : vertices_around_face(halfedge(f, generated.a), generated.a))
+      c.push_back(v);
+    p.a.add_face(c);
+  }
+  const Mesh& a = p.a;
+  for(auto v : vertices(a))
+    p.b.add_vertex(a.point(v));
+  std::vector<Mesh::Vertex_index> midpoint(num_edges(a));
+  for(auto e : edges(a)) {
+    const auto h = halfedge(e, a);
+    midpoint[std::size_t(e)] =
+        p.b.add_vertex(CGAL::midpoint(a.point(source(h, a)), a.point(target(h, a))));
+  }
+  for(auto f : faces(a)) {
+    std::array<Mesh::Vertex_index, 3> v, m;
+    int k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, a), a)) {
+      v[std::size_t(k)] = source(h, a);
+      m[std::size_t(k)] = midpoint[std::size_t(edge(h, a))];
+      ++k;
+    }
+    // m[k] is the midpoint of the edge from v[k] to v[k+1]
+    p.b.add_face(v[0], m[0], m[2]);
+    p.b.add_face(v[1], m[1], m[0]);
+    p.b.add_face(v[2], m[2], m[1]);
+    p.b.add_face(m[0], m[1], m[2]);
+  }
+  const auto vertex_on = [](const Mesh& m, Mesh::Vertex_index v) {
+    const auto h = halfedge(v, m); // target(h) == v
+    const auto f = face(h, m);
+    std::array<double, 3> w{{0, 0, 0}};
+    int k = 0;
+    for(auto g : CGAL::halfedges_around_face(halfedge(f, m), m)) {
+      if(source(g, m) == v)
+        w[std::size_t(k)] = 1;
+      ++k;
+    }
+    return Loc(f, w);
+  };
+  for(auto v : vertices(a))
+    p.a_img[v] = vertex_on(p.b, v);
+  for(auto v : vertices(p.b)) {
+    if(std::size_t(v) < num_vertices(a)) {
+      p.b_img[v] = vertex_on(a, v);
+      continue;
+    }
+  }
+  for(auto e : edges(a)) {
+    const auto h = halfedge(e, a);
+    const auto f = face(h, a);
+    std::array<double, 3> w{{0, 0, 0}};
+    int k = 0;
+    for(auto g : CGAL::halfedges_around_face(halfedge(f, a), a)) {
+      if(source(g, a) == source(h, a) || source(g, a) == target(h, a))
+        w[std::size_t(k)] = 0.5;
+      ++k;
+    }
+    p.b_img[midpoint[std::size_t(e)]] = Loc(f, w);
+  }
+}
+
+// the overlay data of `cit` built with the tie rule (window, b_first); `ties` receives the
+// number of pairs met within the window
+CIT::Error_code build_overlay_with_tie_rule(
+    const Cit& cit, double window, bool b_first, CIT::internal::Overlay_data& d, int& ties) {
+  const auto& A = cit.triangulation(0);
+  std::vector<int> vb(A.vertex_capacity(), -1), hb(2 * A.edge_capacity(), -1);
+  for(int v = 0; v < A.vertex_capacity(); ++v)
+    if(A.is_vertex_alive(v))
+      vb[std::size_t(v)] = cit.corresponding_vertex(0, v);
+  for(int h = 0; h < 2 * A.edge_capacity(); ++h)
+    if(A.is_edge_alive(h >> 1))
+      hb[std::size_t(h)] = cit.corresponding_halfedge(0, h);
+  CIT::internal::Overlay_builder<Cit::Signpost::Layout> builder(
+      cit.triangulation(0).core(), cit.triangulation(1).core(), vb, hb);
+  builder.set_tie_rule(window, b_first);
+  std::string message;
+  const CIT::Error_code ec = builder.build(d, message);
+  INFO(message);
+  ties = builder.number_of_ties();
+  return ec;
+}
+
+} // namespace
+
+TEST_CASE("either order of near-tied A- and B-crossings gives a valid tiling", "[overlay]") {
+  // The A- and B-crossing parameters along an intrinsic edge come from traces on different
+  // surfaces: no predicate orders them, they are compared as numbers, and exact ties put A's
+  // first. On the subdivided pair, many pairs are within rounding of each other; taking every
+  // pair within 1e-15 (then 1e-13) in the other order must still tile both surfaces.
+  Pair p;
+  make_subdivided_pair(p, 1500);
+  Cit cit(p.a, p.b);
+  CIT::Initialization_options io;
+  io.fix_anchors = true; // keep the vertex-to-vertex pairs merged: B's connectivity on both sides
+  REQUIRE(cit.initialize(p.a_img, p.b_img, io) == CIT::OK);
+  REQUIRE(cit.is_valid(p.a_img, p.b_img));
+  CHECK(cit.energy() == Approx(4.0).epsilon(1e-9)); // the identity
+  // Where an intrinsic edge crosses an edge of A, that edge and the edge of B along it are one
+  // curve: the polygons between their two chords have no area (they are tested to be no more
+  // negative than -1e-12 of the surface; the distortion drawn by cit_map is not defined on
+  // them, so check_overlay() is not used here)
+  check_tiling(cit, cit.overlay().data, p.a, p.b, "subdivided pair, A first on exact ties");
+  Mesh overlay;
+  check_overlay_tiling(cit, p.a, p.b, overlay);
+  // the same overlay from a second build of the same images
+  {
+    Cit again(p.a, p.b);
+    REQUIRE(again.initialize(p.a_img, p.b_img, io) == CIT::OK);
+    CHECK(again.energy() == cit.energy());
+    CHECK(again.overlay().data.number_of_polygons() == cit.overlay().data.number_of_polygons());
+    CHECK(again.overlay().data.number_of_vertices() == cit.overlay().data.number_of_vertices());
+  }
+  int near_ties = 0;
+  for(double window : {1e-15, 1e-13}) {
+    for(bool b_first : {false, true}) {
+      INFO("window " << window << (b_first ? ", B first" : ", A first"));
+      CIT::internal::Overlay_data d;
+      int ties = 0;
+      REQUIRE(build_overlay_with_tie_rule(cit, window, b_first, d, ties) == CIT::OK);
+      check_tiling(cit, d, p.a, p.b, "subdivided pair, tie rule changed");
+      WARN("A- and B-crossing pairs within " << window << " along an intrinsic edge: " << ties);
+      near_ties = std::max(near_ties, ties);
+    }
+  }
+  CHECK(near_ties > 0); // the construction does make near ties
 }

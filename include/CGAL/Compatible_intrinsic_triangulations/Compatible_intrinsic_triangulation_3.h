@@ -41,7 +41,9 @@ struct Initialization_options
   /// 1e-12 until 2026-12-24: images \f$10^{-11}\f$ to \f$10^{-9}\f$ of their face's size from
   /// an input edge still gave traces that cross that edge within rounding of the vertex, and
   /// overlays that could not be assembled; \f$10^{-8}\f$ moves an image by at most that part of
-  /// its face
+  /// its face. An image that this would turn into a vertex point is left on an edge (only its
+  /// smallest weight is set to zero) unless the vertex's own image is turned into, or given as,
+  /// this image's vertex: a vertex-to-vertex pair must be mutual
   double zero_weight = 1e-8;
   /// relative area margin of every flip (see `Signpost_tolerances`)
   double flip_min_relative_area = 1e-6;
@@ -187,20 +189,45 @@ public:
       m_message = get_error_message(error_code());
       return error_code();
     }
-    // images as surface points of the other input mesh
+    // images as surface points of the other input mesh, weights below zero_weight set to zero
     std::array<std::vector<Surface_point>, 2> images;
+    std::array<std::vector<Face_location>, 2> given;
     for(int s = 0; s < 2; ++s) {
       const Signpost& P = m_fresh[s];
       images[s].resize(P.number_of_original_vertices());
+      given[s].resize(P.number_of_original_vertices());
       for(int i = 0; i < P.number_of_original_vertices(); ++i) {
-        Face_location loc =
-            s == 0 ? get(a_to_b, P.input_vertex(i)) : get(b_to_a, P.input_vertex(i));
+        given[s][i] = s == 0 ? get(a_to_b, P.input_vertex(i)) : get(b_to_a, P.input_vertex(i));
+        Face_location loc = given[s][i];
         for(auto& w : loc.second)
           if(w < options.zero_weight)
             w = 0;
         images[s][i] = m_fresh[1 - s].to_surface_point(loc);
       }
     }
+    // An image that the zeroing alone made a vertex is kept off that vertex unless the image of
+    // the vertex is this one's vertex (a vertex-to-vertex pair must be mutual): only its
+    // smallest weight is set to zero, which leaves it on the edge, a rounding from the vertex.
+    for(int s = 0; s < 2; ++s)
+      for(std::size_t i = 0; i < images[s].size(); ++i) {
+        if(!images[s][i].is_vertex())
+          continue;
+        int given_zeros = 0;
+        for(const auto& w : given[s][i].second)
+          given_zeros += w == 0 ? 1 : 0;
+        const std::size_t j = std::size_t(images[s][i].element);
+        const bool mutual = j < images[1 - s].size() && images[1 - s][j].is_vertex() &&
+                            std::size_t(images[1 - s][j].element) == i;
+        if(given_zeros >= 2 || mutual)
+          continue;
+        Face_location loc = given[s][i];
+        int smallest = 0;
+        for(int k = 1; k < 3; ++k)
+          if(loc.second[k] < loc.second[smallest])
+            smallest = k;
+        loc.second[smallest] = 0;
+        images[s][i] = m_fresh[1 - s].to_surface_point(loc);
+      }
     return initialize_from_points(images, options);
   }
 
@@ -224,7 +251,7 @@ public:
       ++rounds;
       // each round grows the patches by one more ring of compatible faces
       const internal::Patch_repair_counts k =
-          internal::Patch_repair<typename Traits::Layout_kernel>(m_core).repair(repaired, round);
+          internal::Patch_repair<typename Signpost::Layout>(m_core).repair(repaired, round);
       if(k.images == 0)
         continue; // nothing changed: the core still holds the failed state, grown next round
       repaired_patches += k.repaired;
@@ -600,8 +627,8 @@ public:
     m_overlay.reset();
     m_overlay_edge_images.reset();
   }
-  const internal::Cit_core<typename Traits::Layout_kernel>& core() const { return m_core; }
-  internal::Cit_core<typename Traits::Layout_kernel>& core() { return m_core; }
+  const internal::Cit_core<typename Signpost::Layout>& core() const { return m_core; }
+  internal::Cit_core<typename Signpost::Layout>& core() { return m_core; }
 #endif
 
 private:
@@ -621,7 +648,7 @@ private:
 
   std::array<Signpost, 2> m_fresh; // the input triangulations, kept for re-initialization
   std::array<Signpost, 2> m_sp;
-  internal::Cit_core<typename Traits::Layout_kernel> m_core;
+  internal::Cit_core<typename Signpost::Layout> m_core;
   std::array<Error_code, 2> m_input_error{{ERROR_EMPTY_MESH, ERROR_EMPTY_MESH}};
   std::string m_message;
   Initialization_options m_options;

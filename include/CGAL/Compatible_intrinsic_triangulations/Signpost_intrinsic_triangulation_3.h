@@ -49,8 +49,9 @@ namespace Compatible_intrinsic_triangulations {
 /// (up to round-off, see `signpost_error()`).
 ///
 /// Combinatorial decisions on 2D layouts (flip legality, folding tests of collapse, split and
-/// relocation) use the exact orientation predicate of `Traits::Layout_kernel`; lengths and
-/// angles are `double`.
+/// relocation) use `Traits::Orientation_2` (exact with the default traits); lengths and angles
+/// are `double`. The traits object passed as the named parameter `geom_traits` of `initialize()`
+/// is stored and used for every predicate.
 ///
 /// Copying a triangulation is cheap: the state is a few flat arrays and the input geometry is
 /// shared between copies.
@@ -64,16 +65,15 @@ class Signpost_intrinsic_triangulation_3
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename CGAL::GetVertexPointMap<TriangleMesh>::const_type Default_vpm;
   typedef typename boost::property_traits<Default_vpm>::value_type Default_point;
-  typedef typename CGAL::Kernel_traits<Default_point>::Kernel Default_kernel;
 
 public:
   /// the traits class
-  typedef
-      typename CGAL::Default::Get<Traits_,
-                                  Compatible_intrinsic_triangulation_traits_3<Default_kernel>>::type
-          Traits;
+  typedef typename internal::Traits_or_default<Traits_, Default_point>::type Traits;
 #ifndef DOXYGEN_RUNNING
-  typedef internal::Signpost_core<typename Traits::Layout_kernel> Core;
+  static_assert(internal::Check_traits<Traits>::value, "");
+  /// the predicates the intrinsic layers decide 2D layouts with
+  typedef typename internal::Layout_predicates_of<Traits>::type Layout;
+  typedef internal::Signpost_core<Layout> Core;
 #endif
   /// the number type of the input mesh
   typedef typename Traits::FT FT;
@@ -119,6 +119,11 @@ public:
   ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
   ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{the traits object, stored and used for every predicate}
+  ///     \cgalParamType{`Traits`}
+  ///     \cgalParamDefault{`Traits()`}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   template <class NamedParameters = parameters::Default_named_parameters>
   Error_code initialize(const TriangleMesh& tm,
@@ -127,17 +132,21 @@ public:
     using parameters::get_parameter;
     auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                 get_const_property_map(CGAL::vertex_point, tm));
+    m_traits = choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits));
     auto in = std::make_shared<internal::Input_mesh<TriangleMesh>>();
-    m_error = in->read(tm, vpm);
+    m_error = in->read(tm, vpm, m_traits);
     if(m_error != OK) {
       m_input.reset();
       m_core = Core();
       return m_error;
     }
     m_input = in;
-    m_core.reset(in);
+    m_core.reset(in, internal::Layout_predicates_of<Traits>::make(m_traits));
     return OK;
   }
+
+  /// returns the traits object (the one passed to `initialize()`, or a default one)
+  const Traits& geom_traits() const { return m_traits; }
 
   /// returns the result of the last `initialize()`
   Error_code error_code() const { return m_error; }
@@ -540,6 +549,7 @@ private:
   const internal::Triangulation& tri() const { return m_core.intrinsic(); }
 
   std::shared_ptr<const internal::Input_mesh<TriangleMesh>> m_input;
+  Traits m_traits;
   Core m_core;
   Error_code m_error = ERROR_EMPTY_MESH;
 };

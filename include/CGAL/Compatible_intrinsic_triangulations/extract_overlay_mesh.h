@@ -181,20 +181,23 @@ extract_overlay_mesh(const Compatible_intrinsic_triangulation_3<TriangleMesh, Tr
 /// \ingroup PkgCITRef
 /// writes into `positions` the 3D point of every vertex of `overlay` on the input mesh `tm`
 /// (A or B), from its location there (`vertex_on_a` or `vertex_on_b` of
-/// `extract_overlay_mesh()`): the barycentric combination of the corners of its face, computed
-/// with the kernel of `tm`'s points (exact with an exact-constructions kernel). With the
+/// `extract_overlay_mesh()`): the barycentric combination of the corners of its face, by the
+/// traits' `Construct_barycenter_3` (exact with an exact-constructions kernel). With the
 /// locations on B this gives the overlay's positions on B; those on A are the point map
 /// written by `extract_overlay_mesh()`.
 ///
 /// \tparam VertexLocationMap a readable property map from vertices of `overlay` to
 ///         `Face_location`s of `tm`
-/// \tparam VertexPointMap a writable property map from vertices of `overlay` to points
+/// \tparam VertexPointMap a writable property map from vertices of `overlay` to the traits'
+///         `Point_3`
 /// \param overlay the overlay mesh written by `extract_overlay_mesh()`
 /// \param vertex_locations the location of every vertex of `overlay` on `tm`
 /// \param tm the input mesh (A or B) of those locations
 /// \param positions receives the point of every vertex of `overlay` on `tm`
 /// \param np optional named parameters of `tm`: `vertex_point_map` (the points of `tm`,
-///        default `get(CGAL::vertex_point, tm)`; pass the map `cit` was constructed with)
+///        default `get(CGAL::vertex_point, tm)`; pass the map `cit` was constructed with) and
+///        `geom_traits` (a model of `CompatibleIntrinsicTriangulationTraits_3`, default the
+///        default traits on the kernel of the points)
 template <class PolygonMesh,
           class VertexLocationMap,
           class TriangleMesh,
@@ -209,8 +212,17 @@ void compute_overlay_positions(const PolygonMesh& overlay,
   using parameters::get_parameter;
   const auto tm_points = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                           get_const_property_map(CGAL::vertex_point, tm));
-  for(auto v : vertices(overlay))
-    put(positions, v, interpolate(get(vertex_locations, v), tm, tm_points));
+  typedef typename boost::property_traits<decltype(tm_points)>::value_type Point;
+  typedef internal::Traits_from_parameters<NamedParameters, Point> Get_traits;
+  const typename Get_traits::type traits = Get_traits::get(np);
+  const auto barycenter = traits.construct_barycenter_3_object();
+  for(auto v : vertices(overlay)) {
+    const auto& loc = get(vertex_locations, v);
+    const auto h = halfedge(loc.first, tm);
+    put(positions, v,
+        barycenter(get(tm_points, source(h, tm)), loc.second[0], get(tm_points, target(h, tm)),
+                   loc.second[1], get(tm_points, target(next(h, tm), tm)), loc.second[2]));
+  }
 }
 
 } // namespace Compatible_intrinsic_triangulations

@@ -137,8 +137,10 @@ initialize_from_landmarks(Cit& cit,
     return assess_cit_build(cit, result.cit_status);
   };
   auto images = [&](const Orbifold_initialization_options& o) {
-    return compute_orbifold_initial_images(a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, vpm_a,
-                                           vpm_b, build);
+    return internal::compute_orbifold_initial_images_impl(
+        a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, vpm_a, vpm_b,
+        cit.triangulation(0).geom_traits(), cit.triangulation(1).geom_traits(),
+        std::function<Orbifold_stage_assessment()>(build));
   };
   result.orbifold = images(options);
   result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;

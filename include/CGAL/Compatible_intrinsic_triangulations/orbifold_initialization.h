@@ -15,6 +15,7 @@
 // (orbifold_cone_choice.h), the seamless meshes and the distortion minimization
 // (orbifold_seamless.h, orbifold_distortion.h), and the outcome (orbifold_results.h).
 
+#include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_traits_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Orbifold_initialization_options.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_cone_choice.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/orbifold_cuts.h>
@@ -46,56 +47,30 @@
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 
-/// \ingroup PkgCITRef
-/// computes initial vertex images of two closed genus-0 triangle meshes from matching landmark
-/// lists, with orbifold Tutte embeddings (Aigerman and Lipman 2015, CGAL's
-/// `Orbifold_Tutte_parameterizer_3`).
-///
-/// Both meshes are cut along disjoint shortest paths through the cone landmarks (in seam order;
-/// each path avoids the earlier paths and the other cones) and embedded into the same orbifold.
-/// Every vertex of A is then located in B's embedding, in B's cut disk or in one of its copies
-/// rotated about the cones (the two disks are different fundamental domains of the same tiling),
-/// and vice versa. The two maps are therefore consistent by construction, and the cone landmarks
-/// map exactly onto each other (vertex-to-vertex images, anchors for the CIT).
-///
-/// When more landmarks are given than the orbifold has cones and `options.cones` is empty, the
-/// cones are chosen among the landmarks: the `number_of_cone_trials` subsets whose smallest
-/// pairwise distance is largest (on both meshes), each ordered along its shortest open path, are
-/// embedded, and the one with the lowest mean error on the other landmarks is kept.
-///
-/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
-/// \tparam ImageMapA a writable property map from the vertices of A to
-///   `std::pair<face_descriptor, std::array<FT, 3>>` (PMP's `Face_location`) on B
-/// \tparam ImageMapB the same from B to A
-///
-/// \param a, b the meshes (closed, connected, genus 0, triangles)
-/// \param landmarks_a, landmarks_b vertex indices (0-based, in `vertices()` order); entry `i` of
-///   both lists correspond
-/// \param a_to_b, b_to_a receive the images; unchanged on failure
-/// \param options orbifold type, weights, cones, tolerances
-/// \param vpm_a, vpm_b the vertex point maps
-/// \param assess if not empty, called each time images are written into the maps (after each
-///   stage of the distortion minimization, see
-///   `Orbifold_initialization_options::distortion_area_weights`, or once for the Tutte images).
-///   The result is the usable stage of lowest cost (`initialize_from_landmarks()` builds the CIT
-///   from each stage and uses its energy as the cost); without a usable stage, the last one. The
-///   minimization stops at a stage assessed with `stop`. If the stage kept is not the last one
-///   offered, its images are written into the maps again and offered once more, so that a
-///   caller's state built from the offered images (the CIT) is that of the result
-///
-/// \returns the outcome, the cones used and the quality figures
-template <class TriangleMesh, class ImageMapA, class ImageMapB, class VPMA, class VPMB>
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+// compute_orbifold_initial_images() with the traits of each mesh (the input checks of the copy
+// use their coordinates and collinearity predicate)
+template <class TriangleMesh,
+          class ImageMapA,
+          class ImageMapB,
+          class VPMA,
+          class VPMB,
+          class TraitsA,
+          class TraitsB>
 Orbifold_initialization_result
-compute_orbifold_initial_images(const TriangleMesh& a,
-                                const TriangleMesh& b,
-                                const std::vector<std::size_t>& landmarks_a,
-                                const std::vector<std::size_t>& landmarks_b,
-                                ImageMapA a_to_b,
-                                ImageMapB b_to_a,
-                                const Orbifold_initialization_options& options,
-                                VPMA vpm_a,
-                                VPMB vpm_b,
-                                const std::function<Orbifold_stage_assessment()>& assess = {}) {
+compute_orbifold_initial_images_impl(const TriangleMesh& a,
+                                     const TriangleMesh& b,
+                                     const std::vector<std::size_t>& landmarks_a,
+                                     const std::vector<std::size_t>& landmarks_b,
+                                     ImageMapA a_to_b,
+                                     ImageMapB b_to_a,
+                                     const Orbifold_initialization_options& options,
+                                     VPMA vpm_a,
+                                     VPMB vpm_b,
+                                     const TraitsA& traits_a,
+                                     const TraitsB& traits_b,
+                                     const std::function<Orbifold_stage_assessment()>& assess) {
   namespace O = internal::Orbifold;
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   typedef std::chrono::steady_clock Clock;
@@ -111,10 +86,10 @@ compute_orbifold_initial_images(const TriangleMesh& a,
 
   O::Plain_mesh pm[2];
   {
-    Outcome copied = O::copy_mesh(a, vpm_a, pm[0]);
+    Outcome copied = O::copy_mesh(a, vpm_a, traits_a, pm[0]);
     if(!copied)
       return fail(copied.error, "mesh A: " + copied.message);
-    copied = O::copy_mesh(b, vpm_b, pm[1]);
+    copied = O::copy_mesh(b, vpm_b, traits_b, pm[1]);
     if(!copied)
       return fail(copied.error, "mesh B: " + copied.message);
     r.copy_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -187,6 +162,67 @@ compute_orbifold_initial_images(const TriangleMesh& a,
   r.error = OK;
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
+}
+} // namespace internal
+#endif
+
+/// \ingroup PkgCITRef
+/// computes initial vertex images of two closed genus-0 triangle meshes from matching landmark
+/// lists, with orbifold Tutte embeddings (Aigerman and Lipman 2015, CGAL's
+/// `Orbifold_Tutte_parameterizer_3`).
+///
+/// Both meshes are cut along disjoint shortest paths through the cone landmarks (in seam order;
+/// each path avoids the earlier paths and the other cones) and embedded into the same orbifold.
+/// Every vertex of A is then located in B's embedding, in B's cut disk or in one of its copies
+/// rotated about the cones (the two disks are different fundamental domains of the same tiling),
+/// and vice versa. The two maps are therefore consistent by construction, and the cone landmarks
+/// map exactly onto each other (vertex-to-vertex images, anchors for the CIT).
+///
+/// When more landmarks are given than the orbifold has cones and `options.cones` is empty, the
+/// cones are chosen among the landmarks: the `number_of_cone_trials` subsets whose smallest
+/// pairwise distance is largest (on both meshes), each ordered along its shortest open path, are
+/// embedded, and the one with the lowest mean error on the other landmarks is kept.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam ImageMapA a writable property map from the vertices of A to
+///   `std::pair<face_descriptor, std::array<FT, 3>>` (PMP's `Face_location`) on B
+/// \tparam ImageMapB the same from B to A
+///
+/// \param a, b the meshes (closed, connected, genus 0, triangles)
+/// \param landmarks_a, landmarks_b vertex indices (0-based, in `vertices()` order); entry `i` of
+///   both lists correspond
+/// \param a_to_b, b_to_a receive the images; unchanged on failure
+/// \param options orbifold type, weights, cones, tolerances
+/// \param vpm_a, vpm_b the vertex point maps
+/// \param assess if not empty, called each time images are written into the maps (after each
+///   stage of the distortion minimization, see
+///   `Orbifold_initialization_options::distortion_area_weights`, or once for the Tutte images).
+///   The result is the usable stage of lowest cost (`initialize_from_landmarks()` builds the CIT
+///   from each stage and uses its energy as the cost); without a usable stage, the last one. The
+///   minimization stops at a stage assessed with `stop`. If the stage kept is not the last one
+///   offered, its images are written into the maps again and offered once more, so that a
+///   caller's state built from the offered images (the CIT) is that of the result
+///
+/// \returns the outcome, the cones used and the quality figures
+template <class TriangleMesh, class ImageMapA, class ImageMapB, class VPMA, class VPMB>
+Orbifold_initialization_result
+compute_orbifold_initial_images(const TriangleMesh& a,
+                                const TriangleMesh& b,
+                                const std::vector<std::size_t>& landmarks_a,
+                                const std::vector<std::size_t>& landmarks_b,
+                                ImageMapA a_to_b,
+                                ImageMapB b_to_a,
+                                const Orbifold_initialization_options& options,
+                                VPMA vpm_a,
+                                VPMB vpm_b,
+                                const std::function<Orbifold_stage_assessment()>& assess = {}) {
+  typedef typename internal::Traits_or_default<
+      CGAL::Default, typename boost::property_traits<VPMA>::value_type>::type Traits_a;
+  typedef typename internal::Traits_or_default<
+      CGAL::Default, typename boost::property_traits<VPMB>::value_type>::type Traits_b;
+  return internal::compute_orbifold_initial_images_impl(a, b, landmarks_a, landmarks_b, a_to_b,
+                                                        b_to_a, options, vpm_a, vpm_b, Traits_a(),
+                                                        Traits_b(), assess);
 }
 
 /// \ingroup PkgCITRef

@@ -4,6 +4,7 @@
 #ifndef CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_LANDMARKS_H
 #define CGAL_COMPATIBLE_INTRINSIC_TRIANGULATIONS_IO_LANDMARKS_H
 
+#include <CGAL/Compatible_intrinsic_triangulations/Compatible_intrinsic_triangulation_traits_3.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/text_fields.h>
 
@@ -22,6 +23,7 @@
 #include <cstddef>
 #include <fstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -82,7 +84,9 @@ struct Landmark_read_result : Outcome
 /// \param coordinate_tolerance the largest mismatch of `.vts` coordinates, relative to the
 ///   bounding-box diagonal of `mesh`
 /// \param np optional named parameters: `vertex_point_map` (the points `.vts` coordinates are
-///   compared with, default `get(CGAL::vertex_point, mesh)`)
+///   compared with, default `get(CGAL::vertex_point, mesh)`) and `geom_traits` (a model of
+///   `CompatibleIntrinsicTriangulationTraits_3` that reads their coordinates, default the
+///   default traits on the kernel of the points)
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Landmark_read_result read_landmarks(const std::string& filename,
                                     const TriangleMesh& mesh,
@@ -105,10 +109,18 @@ Landmark_read_result read_landmarks(const std::string& filename,
   const auto vpm =
       parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, mesh));
+  typedef typename boost::property_traits<std::remove_const_t<decltype(vpm)>>::value_type Point;
+  typedef Compatible_intrinsic_triangulations::internal::Traits_from_parameters<NamedParameters,
+                                                                                Point>
+      Get_traits;
+  const typename Get_traits::type traits = Get_traits::get(np);
+  const auto coord_x = traits.compute_x_3_object();
+  const auto coord_y = traits.compute_y_3_object();
+  const auto coord_z = traits.compute_z_3_object();
   for(auto v : vertices(mesh)) {
     const auto& p = get(vpm, v);
-    std::array<double, 3> q = {CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                               CGAL::to_double(p.z())};
+    std::array<double, 3> q = {CGAL::to_double(coord_x(p)), CGAL::to_double(coord_y(p)),
+                               CGAL::to_double(coord_z(p))};
     for(int i = 0; i < 3; ++i) {
       lo[i] = (std::min)(lo[i], q[i]);
       hi[i] = (std::max)(hi[i], q[i]);

@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-double Cit_core<LayoutKernel>::min_angle_cosine(double a, double b, double c) {
+template <class Layout>
+double Cit_core<Layout>::min_angle_cosine(double a, double b, double c) {
   if(b < a)
     std::swap(a, b);
   if(c < a)
@@ -24,15 +24,15 @@ double Cit_core<LayoutKernel>::min_angle_cosine(double a, double b, double c) {
   return denominator > 0 ? (b * b + c * c - a * a) / denominator : 1.;
 }
 
-template <class LayoutKernel>
-double Cit_core<LayoutKernel>::flipped_diagonal(int side, int e) const {
+template <class Layout>
+double Cit_core<Layout>::flipped_diagonal(int side, int e) const {
   Vec2 i, j, k, l;
   tri[side].diamond_layout(e, i, j, k, l);
   return std::sqrt(dot(k - l, k - l));
 }
 
-template <class LayoutKernel>
-double Cit_core<LayoutKernel>::min_angle_cosine_after_flip(int side, int e) const {
+template <class Layout>
+double Cit_core<Layout>::min_angle_cosine_after_flip(int side, int e) const {
   const Triangulation& t = T(side);
   const double diagonal = flipped_diagonal(side, e);
   const int h = 2 * e, g = 2 * e + 1;
@@ -40,9 +40,9 @@ double Cit_core<LayoutKernel>::min_angle_cosine_after_flip(int side, int e) cons
                   min_angle_cosine(diagonal, t.length(t.prev(h)), t.length(t.next(g))));
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class Improves>
-long Cit_core<LayoutKernel>::flip_pairs_while(const Improves& improves) {
+long Cit_core<Layout>::flip_pairs_while(const Improves& improves) {
   const Triangulation& t = T(0);
   const int ne = t.edges_capacity();
   std::vector<char> queued(ne, 1);
@@ -75,8 +75,8 @@ long Cit_core<LayoutKernel>::flip_pairs_while(const Improves& improves) {
   return flips;
 }
 
-template <class LayoutKernel>
-void Cit_core<LayoutKernel>::flip_to_maximize_min_angle() {
+template <class Layout>
+void Cit_core<Layout>::flip_to_maximize_min_angle() {
   stats.min_angle_flips += flip_pairs_while([&](int e, int eB) {
     const double before = std::max({min_angle_cosine_of(T(0), T(0).face(2 * e)),
                                     min_angle_cosine_of(T(0), T(0).face(2 * e + 1)),
@@ -90,8 +90,8 @@ void Cit_core<LayoutKernel>::flip_to_maximize_min_angle() {
   });
 }
 
-template <class LayoutKernel>
-void Cit_core<LayoutKernel>::flip_to_lower_energy(double margin) {
+template <class Layout>
+void Cit_core<Layout>::flip_to_lower_energy(double margin) {
   const Triangulation& A = T(0);
   const Triangulation& B = T(1);
   stats.energy_flips += flip_pairs_while([&](int e, int eB) {

@@ -43,11 +43,11 @@ namespace internal {
 
 typedef Compatible_intrinsic_triangulations::Initialization_statistics Cit_statistics;
 
-template <class LayoutKernel>
+template <class Layout>
 class Cit_core
 {
 public:
-  typedef Signpost_core<LayoutKernel> Tri;
+  typedef Signpost_core<Layout> Tri;
   typedef std::pair<Vertex_id, Vertex_id> Key;
 
   /// the two triangulations (owned by the public class, which re-points them after a copy)

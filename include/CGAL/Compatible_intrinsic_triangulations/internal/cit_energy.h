@@ -15,8 +15,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-double Cit_core<LayoutKernel>::energy() const {
+template <class Layout>
+double Cit_core<Layout>::energy() const {
   double E = 0;
   const Triangulation& A = T(0);
   const Triangulation& B = T(1);
@@ -30,8 +30,8 @@ double Cit_core<LayoutKernel>::energy() const {
   return E;
 }
 
-template <class LayoutKernel>
-double Cit_core<LayoutKernel>::lengths_energy(
+template <class Layout>
+double Cit_core<Layout>::lengths_energy(
     double a0, double a1, double a2, double b0, double b1, double b2) const {
   const double sa = area_scale[0], sb = area_scale[1];
   a0 *= sa;

@@ -18,8 +18,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-auto Cit_core<LayoutKernel>::flat_polygons(int side) const -> std::vector<Flat_polygon> {
+template <class Layout>
+auto Cit_core<Layout>::flat_polygons(int side) const -> std::vector<Flat_polygon> {
   std::vector<Flat_polygon> out;
   const Triangulation& t = T(side);
   // the compatibility of the faces the patches reach (they are few and small), not of all
@@ -84,8 +84,8 @@ auto Cit_core<LayoutKernel>::flat_polygons(int side) const -> std::vector<Flat_p
   return out;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::sees_whole_polygon(const Flat_polygon& F, std::size_t k) const {
+template <class Layout>
+bool Cit_core<Layout>::sees_whole_polygon(const Flat_polygon& F, std::size_t k) const {
   const std::size_t m = F.boundary.size();
   const Vec2 c = F.pos.at(F.boundary[k]);
   for(std::size_t i = 0; i < m; ++i) {
@@ -93,7 +93,7 @@ bool Cit_core<LayoutKernel>::sees_whole_polygon(const Flat_polygon& F, std::size
     if(i == k || j == k)
       continue;
     const Vec2 p = F.pos.at(F.boundary[i]), q = F.pos.at(F.boundary[j]);
-    if(!Tri::left_turn(c, p, q))
+    if(!tri[0].left_turn(c, p, q))
       return false;
     const Vec2 a = p - c, b = q - c;
     if(cross(a, b) / (a.norm() * b.norm()) <= fan_apex_min_sine)
@@ -102,11 +102,11 @@ bool Cit_core<LayoutKernel>::sees_whole_polygon(const Flat_polygon& F, std::size
   return true;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::fan_to(int side,
-                                    const std::vector<int>& interior_edges,
-                                    int c,
-                                    std::vector<int>& flipped_edges) {
+template <class Layout>
+bool Cit_core<Layout>::fan_to(int side,
+                              const std::vector<int>& interior_edges,
+                              int c,
+                              std::vector<int>& flipped_edges) {
   const Triangulation& t = T(side);
   for(;;) {
     bool all_good = true, flipped = false;
@@ -127,8 +127,8 @@ bool Cit_core<LayoutKernel>::fan_to(int side,
   }
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::flip_flat_polygons() {
+template <class Layout>
+int Cit_core<Layout>::flip_flat_polygons() {
   const std::vector<Flat_polygon> PA = flat_polygons(0);
   if(PA.empty())
     return 0;

@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::simple_flip() {
+template <class Layout>
+int Cit_core<Layout>::simple_flip() {
   int flips = 0;
   for(int s = 0; s < 2; ++s)
     for(int e = 0; e < T(s).edges_capacity(); ++e) {
@@ -29,8 +29,8 @@ int Cit_core<LayoutKernel>::simple_flip() {
   return flips;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::simple_co_flip() {
+template <class Layout>
+int Cit_core<Layout>::simple_co_flip() {
   Id_pair_map by_opposite;
   by_opposite.reserve(std::size_t(T(1).number_of_edges()));
   for(int e = 0; e < T(1).edges_capacity(); ++e)
@@ -57,8 +57,8 @@ int Cit_core<LayoutKernel>::simple_co_flip() {
   return flips;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::edge_flipping_to(int side, Vertex_id a, Vertex_id b) const {
+template <class Layout>
+int Cit_core<Layout>::edge_flipping_to(int side, Vertex_id a, Vertex_id b) const {
   auto ia = vertex_of[side].find(a), ib = vertex_of[side].find(b);
   if(ia == vertex_of[side].end() || ib == vertex_of[side].end())
     return null_index;
@@ -75,8 +75,8 @@ int Cit_core<LayoutKernel>::edge_flipping_to(int side, Vertex_id a, Vertex_id b)
   return null_index;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::flip_compatible() {
+template <class Layout>
+int Cit_core<Layout>::flip_compatible() {
   int flips = 0;
   for(int e = 0; e < T(0).edges_capacity(); ++e) {
     if(!T(0).edge_alive(e))
@@ -105,8 +105,8 @@ int Cit_core<LayoutKernel>::flip_compatible() {
   return flips;
 }
 
-template <class LayoutKernel>
-Id_pair_map Cit_core<LayoutKernel>::compatible_edges_by_opposite(int side) const {
+template <class Layout>
+Id_pair_map Cit_core<Layout>::compatible_edges_by_opposite(int side) const {
   Id_pair_map m;
   m.reserve(std::size_t(T(side).number_of_edges()));
   for(int e = 0; e < T(side).edges_capacity(); ++e)
@@ -115,8 +115,8 @@ Id_pair_map Cit_core<LayoutKernel>::compatible_edges_by_opposite(int side) const
   return m;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::double_flip_compatible() {
+template <class Layout>
+int Cit_core<Layout>::double_flip_compatible() {
   int flips = 0;
   Id_pair_map b_by_opposite = compatible_edges_by_opposite(1);
   for(int e0 = 0; e0 < T(0).edges_capacity(); ++e0) {
@@ -166,8 +166,8 @@ int Cit_core<LayoutKernel>::double_flip_compatible() {
   return flips;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::flip_to_compatible() {
+template <class Layout>
+int Cit_core<Layout>::flip_to_compatible() {
   const auto t0 = std::chrono::steady_clock::now();
   int total = 0;
   for(int round = 0; round < 10000; ++round) {

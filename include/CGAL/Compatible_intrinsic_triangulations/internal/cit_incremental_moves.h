@@ -14,11 +14,10 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::relocate_images(
-    const std::array<std::vector<Surface_point>, 2>& images,
-    int& relocations,
-    std::vector<std::pair<int, int>>* held) {
+template <class Layout>
+bool Cit_core<Layout>::relocate_images(const std::array<std::vector<Surface_point>, 2>& images,
+                                       int& relocations,
+                                       std::vector<std::pair<int, int>>* held) {
   relocations = 0;
   if(held)
     held->clear();
@@ -78,11 +77,11 @@ bool Cit_core<LayoutKernel>::relocate_images(
   return true;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::relocate_checked(int side,
-                                              int v,
-                                              const Surface_point& p,
-                                              const Surface_point& target) {
+template <class Layout>
+bool Cit_core<Layout>::relocate_checked(int side,
+                                        int v,
+                                        const Surface_point& p,
+                                        const Surface_point& target) {
   Tri& S = tri[side];
   const Triangulation& t = T(side);
   // the state relocate() changes: spoke lengths, the signposts at both ends of every
@@ -127,8 +126,8 @@ bool Cit_core<LayoutKernel>::relocate_checked(int side,
   return false;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::open_star_towards(int side, int v, const Surface_point& p) {
+template <class Layout>
+bool Cit_core<Layout>::open_star_towards(int side, int v, const Surface_point& p) {
   const Triangulation& t = T(side);
   const Surface_point q = Tri::reduce(t, p);
   if(q.is_vertex())

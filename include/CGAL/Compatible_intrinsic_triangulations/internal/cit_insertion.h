@@ -29,13 +29,13 @@ toward_face_centroid(const Triangulation& I, const Surface_point& p, double t) {
   return Surface_point::face(F, b[0], b[1], b[2]);
 }
 
-template <class LayoutKernel>
-Error_code Cit_core<LayoutKernel>::insert_images(int from,
-                                                 std::vector<Surface_point>& images,
-                                                 bool separate,
-                                                 std::string& message,
-                                                 int& insertions,
-                                                 int& separated) {
+template <class Layout>
+Error_code Cit_core<Layout>::insert_images(int from,
+                                           std::vector<Surface_point>& images,
+                                           bool separate,
+                                           std::string& message,
+                                           int& insertions,
+                                           int& separated) {
   const int to = 1 - from;
   const char* model = from == 0 ? "A" : "B";
   insertions = 0;

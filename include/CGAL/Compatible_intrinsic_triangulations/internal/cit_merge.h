@@ -15,8 +15,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-void Cit_core<LayoutKernel>::unregister_star(int side, int v) {
+template <class Layout>
+void Cit_core<Layout>::unregister_star(int side, int v) {
   const Triangulation& t = T(side);
   const int h0 = t.vertex_halfedge[v];
   int h = h0;
@@ -26,8 +26,8 @@ void Cit_core<LayoutKernel>::unregister_star(int side, int v) {
   } while(h != h0);
 }
 
-template <class LayoutKernel>
-void Cit_core<LayoutKernel>::register_star(int side, int v) {
+template <class Layout>
+void Cit_core<Layout>::register_star(int side, int v) {
   const Triangulation& t = T(side);
   const int h0 = t.vertex_halfedge[v];
   int h = h0;
@@ -37,8 +37,8 @@ void Cit_core<LayoutKernel>::register_star(int side, int v) {
   } while(h != h0);
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::collapse_degrees_ok(int side, int h) const {
+template <class Layout>
+bool Cit_core<Layout>::collapse_degrees_ok(int side, int h) const {
   const Triangulation& t = T(side);
   const int u = t.source(h), w = t.target(h);
   if(t.degree(u) + t.degree(w) - 4 < 3)
@@ -47,8 +47,8 @@ bool Cit_core<LayoutKernel>::collapse_degrees_ok(int side, int h) const {
   return t.degree_at_least(k, 4) && t.degree_at_least(l, 4) && k != l;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::link_condition(int side, int h) const {
+template <class Layout>
+bool Cit_core<Layout>::link_condition(int side, int h) const {
   const Triangulation& t = T(side);
   const int u = t.source(h), w = t.target(h);
   std::vector<int> nu;
@@ -67,8 +67,8 @@ bool Cit_core<LayoutKernel>::link_condition(int side, int h) const {
   return shared == 2;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::merge_pair(int hA, int hB) {
+template <class Layout>
+bool Cit_core<Layout>::merge_pair(int hA, int hB) {
   const std::array<int, 2> h{{hA, hB}};
   for(int s = 0; s < 2; ++s) {
     if(!collapse_degrees_ok(s, h[s]) || !link_condition(s, h[s]))
@@ -96,8 +96,8 @@ bool Cit_core<LayoutKernel>::merge_pair(int hA, int hB) {
   return true;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::merge_nearby_vertex_pairs() {
+template <class Layout>
+int Cit_core<Layout>::merge_nearby_vertex_pairs() {
   int merges = 0;
   for(bool again = true; again;) {
     again = false;
@@ -137,8 +137,8 @@ int Cit_core<LayoutKernel>::merge_nearby_vertex_pairs() {
   return merges;
 }
 
-template <class LayoutKernel>
-std::pair<bool, bool> Cit_core<LayoutKernel>::near_vertex(int side, int v, int orig) const {
+template <class Layout>
+std::pair<bool, bool> Cit_core<Layout>::near_vertex(int side, int v, int orig) const {
   const Surface_point& p = tri[side].location(v);
   const Triangulation& I = tri[side].input();
   int f;

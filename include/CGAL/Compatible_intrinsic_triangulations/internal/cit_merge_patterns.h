@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::collapse_group(const std::vector<int>& group) {
+template <class Layout>
+bool Cit_core<Layout>::collapse_group(const std::vector<int>& group) {
   for(int h : group) {
     if(!T(0).edge_alive(h >> 1) || partner_edge(0, h >> 1) == null_index)
       continue;
@@ -35,8 +35,8 @@ bool Cit_core<LayoutKernel>::collapse_group(const std::vector<int>& group) {
   return false;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::is_face_reversed(int side, int f) const {
+template <class Layout>
+bool Cit_core<Layout>::is_face_reversed(int side, int f) const {
   std::array<int, 3> g;
   if(!partner_halfedges(side, f, g))
     return false;
@@ -45,8 +45,8 @@ bool Cit_core<LayoutKernel>::is_face_reversed(int side, int f) const {
   return U.next(g[0] ^ 1) == (g[2] ^ 1) && U.next(g[2] ^ 1) == (g[1] ^ 1);
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::halfedge_between(int side, int u, int v) const {
+template <class Layout>
+int Cit_core<Layout>::halfedge_between(int side, int u, int v) const {
   const Triangulation& t = T(side);
   int h = t.vertex_halfedge[u], h0 = h;
   do {
@@ -60,9 +60,9 @@ int Cit_core<LayoutKernel>::halfedge_between(int side, int u, int v) const {
 // hourglass (pattern 5 of the paper, patches joined at vertices): 4 faces, 3 interior edges, 6
 // boundary edges, 1 interior vertex, 5 boundary vertices; the interior vertex merges with the
 // boundary vertex on 4 boundary edges
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::match_hourglass(const Patch& PA,
-                                             std::vector<std::vector<int>>& groups) const {
+template <class Layout>
+bool Cit_core<Layout>::match_hourglass(const Patch& PA,
+                                       std::vector<std::vector<int>>& groups) const {
   const Triangulation& A = T(0);
   if(PA.faces.size() == 4 && PA.interior_edges.size() == 3 && PA.boundary_edges.size() == 6 &&
      PA.interior_vertices.size() == 1 && PA.boundary_vertices.size() == 5)
@@ -90,10 +90,10 @@ bool Cit_core<LayoutKernel>::match_hourglass(const Patch& PA,
 }
 
 // pattern 1: no interior vertex, one reflex boundary vertex on each side
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::match_reflex_pair(const Patch& PA,
-                                               const Patch& PB,
-                                               std::vector<std::vector<int>>& groups) const {
+template <class Layout>
+bool Cit_core<Layout>::match_reflex_pair(const Patch& PA,
+                                         const Patch& PB,
+                                         std::vector<std::vector<int>>& groups) const {
   if(PA.interior_vertices.empty()) {
     int a = null_index, b = null_index, na = 0, nb = 0;
     for(int v : PA.boundary_vertices)
@@ -122,9 +122,9 @@ bool Cit_core<LayoutKernel>::match_reflex_pair(const Patch& PA,
 
 // pattern 2: one interior vertex and one reversed face touching it with two
 // halfedges
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::match_reversed_face(const Patch& PA,
-                                                 std::vector<std::vector<int>>& groups) const {
+template <class Layout>
+bool Cit_core<Layout>::match_reversed_face(const Patch& PA,
+                                           std::vector<std::vector<int>>& groups) const {
   const Triangulation& A = T(0);
   if(PA.interior_vertices.size() == 1) {
     const int v = PA.interior_vertices[0];
@@ -162,10 +162,10 @@ bool Cit_core<LayoutKernel>::match_reversed_face(const Patch& PA,
 
 // pattern 3: edges between two reversed faces (compatible pairs whose opposite vertices are
 // inside are flipped first)
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::match_reversed_pairs(const Patch& PA,
-                                                  const Patch& PB,
-                                                  std::vector<std::vector<int>>& groups) {
+template <class Layout>
+bool Cit_core<Layout>::match_reversed_pairs(const Patch& PA,
+                                            const Patch& PB,
+                                            std::vector<std::vector<int>>& groups) {
   const Triangulation& A = T(0);
   if(PA.interior_vertices.size() % 2 == 0) {
     for(int e : std::vector<int>(PA.interior_edges)) {
@@ -202,10 +202,10 @@ bool Cit_core<LayoutKernel>::match_reversed_pairs(const Patch& PA,
 
 // pattern 4 of the paper: no interior vertex, one interior edge pairing reflex ends (may flip a B
 // edge)
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::match_reflex_edge(const Patch& PA,
-                                               const Patch& PB,
-                                               std::vector<std::vector<int>>& groups) {
+template <class Layout>
+bool Cit_core<Layout>::match_reflex_edge(const Patch& PA,
+                                         const Patch& PB,
+                                         std::vector<std::vector<int>>& groups) {
   const Triangulation& A = T(0);
   if(PA.interior_vertices.empty()) {
     int found = null_index, qualifying = 0;
@@ -243,9 +243,9 @@ bool Cit_core<LayoutKernel>::match_reflex_edge(const Patch& PA,
   return false;
 }
 
-template <class LayoutKernel>
+template <class Layout>
 std::vector<std::vector<int>>
-Cit_core<LayoutKernel>::match_patterns(Patch& PA, Patch& PB, bool vertex_adjacency, int& pattern) {
+Cit_core<Layout>::match_patterns(Patch& PA, Patch& PB, bool vertex_adjacency, int& pattern) {
   pattern = -1;
   std::vector<std::vector<int>> groups;
   if(!sizes_consistent(PA, PB))
@@ -278,8 +278,8 @@ Cit_core<LayoutKernel>::match_patterns(Patch& PA, Patch& PB, bool vertex_adjacen
   return groups;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::merge_inconsistent_vertex_pairs(bool vertex_adjacency) {
+template <class Layout>
+int Cit_core<Layout>::merge_inconsistent_vertex_pairs(bool vertex_adjacency) {
   const auto t0 = std::chrono::steady_clock::now();
   int merges = 0;
   for(auto& pp : extract_patches(vertex_adjacency)) {
@@ -300,8 +300,8 @@ int Cit_core<LayoutKernel>::merge_inconsistent_vertex_pairs(bool vertex_adjacenc
   return merges;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::convexify_concave_patches() {
+template <class Layout>
+int Cit_core<Layout>::convexify_concave_patches() {
   const auto t0 = std::chrono::steady_clock::now();
   int moves = 0;
   for(auto& pp : extract_patches(false)) {
@@ -343,8 +343,8 @@ int Cit_core<LayoutKernel>::convexify_concave_patches() {
   return moves;
 }
 
-template <class LayoutKernel>
-std::vector<int> Cit_core<LayoutKernel>::remaining_patch_sizes() const {
+template <class Layout>
+std::vector<int> Cit_core<Layout>::remaining_patch_sizes() const {
   std::vector<int> sizes;
   for(auto& pp : extract_patches(false))
     sizes.push_back(int(pp.first.faces.size()));

@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::is_alive(const Patch& P) const {
+template <class Layout>
+bool Cit_core<Layout>::is_alive(const Patch& P) const {
   const Triangulation& t = T(P.side);
   for(int f : P.faces)
     if(!t.face_alive(f))
@@ -30,8 +30,8 @@ bool Cit_core<LayoutKernel>::is_alive(const Patch& P) const {
   return true;
 }
 
-template <class LayoutKernel>
-std::vector<char> Cit_core<LayoutKernel>::face_compatibility(int side) const {
+template <class Layout>
+std::vector<char> Cit_core<Layout>::face_compatibility(int side) const {
   const Triangulation& t = T(side);
   std::vector<char> c(t.faces_capacity(), 0);
   for(int f = 0; f < t.faces_capacity(); ++f)
@@ -39,13 +39,13 @@ std::vector<char> Cit_core<LayoutKernel>::face_compatibility(int side) const {
   return c;
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class Compatible>
-auto Cit_core<LayoutKernel>::grow_patch(int side,
-                                        int seed,
-                                        bool vertex_adjacency,
-                                        const Compatible& compatible,
-                                        std::vector<char>& taken) const -> Patch {
+auto Cit_core<Layout>::grow_patch(int side,
+                                  int seed,
+                                  bool vertex_adjacency,
+                                  const Compatible& compatible,
+                                  std::vector<char>& taken) const -> Patch {
   const Triangulation& t = T(side);
   Patch P;
   P.side = side;
@@ -77,8 +77,8 @@ auto Cit_core<LayoutKernel>::grow_patch(int side,
   return P;
 }
 
-template <class LayoutKernel>
-void Cit_core<LayoutKernel>::analyse_patch(Patch& P) const {
+template <class Layout>
+void Cit_core<Layout>::analyse_patch(Patch& P) const {
   const Triangulation& t = T(P.side);
   std::unordered_map<int, char> inside;
   for(int f : P.faces)
@@ -136,8 +136,8 @@ void Cit_core<LayoutKernel>::analyse_patch(Patch& P) const {
   }
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::sizes_consistent(const Patch& a, const Patch& b) {
+template <class Layout>
+bool Cit_core<Layout>::sizes_consistent(const Patch& a, const Patch& b) {
   if(a.loops.size() != b.loops.size())
     return false;
   for(std::size_t i = 0; i < a.loops.size(); ++i)
@@ -149,8 +149,8 @@ bool Cit_core<LayoutKernel>::sizes_consistent(const Patch& a, const Patch& b) {
          a.interior_vertices.size() == b.interior_vertices.size();
 }
 
-template <class LayoutKernel>
-auto Cit_core<LayoutKernel>::extract_patches(bool vertex_adjacency) const
+template <class Layout>
+auto Cit_core<Layout>::extract_patches(bool vertex_adjacency) const
     -> std::vector<std::pair<Patch, Patch>> {
   std::vector<std::pair<Patch, Patch>> pairs;
   const std::vector<char> cA = face_compatibility(0), cB = face_compatibility(1);
@@ -176,8 +176,8 @@ auto Cit_core<LayoutKernel>::extract_patches(bool vertex_adjacency) const
   return pairs;
 }
 
-template <class LayoutKernel>
-int Cit_core<LayoutKernel>::explore_variations() {
+template <class Layout>
+int Cit_core<Layout>::explore_variations() {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<char> tried(T(0).edges_capacity(), 0);
   int total = 0;

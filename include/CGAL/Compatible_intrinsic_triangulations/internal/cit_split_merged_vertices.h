@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-double Cit_core<LayoutKernel>::min_height_at(int side, int v) const {
+template <class Layout>
+double Cit_core<Layout>::min_height_at(int side, int v) const {
   const Triangulation& t = T(side);
   double m = std::numeric_limits<double>::infinity();
   const int h0 = t.vertex_halfedge[v];
@@ -28,8 +28,8 @@ double Cit_core<LayoutKernel>::min_height_at(int side, int v) const {
   return m;
 }
 
-template <class LayoutKernel>
-bool Cit_core<LayoutKernel>::split_merged_vertices() {
+template <class Layout>
+bool Cit_core<Layout>::split_merged_vertices() {
   std::vector<int> merged;
   for(int v = 0; v < T(0).vertices_capacity(); ++v)
     if(T(0).vertex_alive(v) && is_merged(0, v) && !is_anchor(0, v))

@@ -29,7 +29,7 @@ Error_code Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::build_fr
   m_options = options;
   m_built_from = images;
   reset_core(options);
-  internal::Cit_core<typename Traits::Layout_kernel>& c = m_core;
+  internal::Cit_core<typename Signpost::Layout>& c = m_core;
   // the images of each model's vertices inserted into the other, and that other model's
   // Delaunay flips: the two directions touch disjoint data, so that they may run at once
   std::array<Error_code, 2> side_error{{OK, OK}};
@@ -140,9 +140,9 @@ void Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::reset_core(
     const Initialization_options& options) {
   m_sp = m_fresh;
   repoint();
-  internal::Cit_core<typename Traits::Layout_kernel>& c = m_core;
-  const std::array<internal::Signpost_core<typename Traits::Layout_kernel>*, 2> p = c.tri.p;
-  c = internal::Cit_core<typename Traits::Layout_kernel>();
+  internal::Cit_core<typename Signpost::Layout>& c = m_core;
+  const std::array<internal::Signpost_core<typename Signpost::Layout>*, 2> p = c.tri.p;
+  c = internal::Cit_core<typename Signpost::Layout>();
   c.tri.p = p;
   c.flip_eps = options.flip_min_relative_area;
   c.snap_threshold = options.snap_threshold;
@@ -173,8 +173,8 @@ auto Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::build_overlay(
     for(int h = 0; h < A.halfedges_capacity(); ++h)
       if(A.edge_alive(h >> 1))
         hb[h] = corresponding_halfedge(0, h);
-    internal::Overlay_builder<typename Traits::Layout_kernel> builder(m_sp[0].core(),
-                                                                      m_sp[1].core(), vb, hb);
+    internal::Overlay_builder<typename Signpost::Layout> builder(m_sp[0].core(), m_sp[1].core(), vb,
+                                                                 hb);
     o->error = builder.build(o->data, o->message, edge_images_only);
     o->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } else {
@@ -190,7 +190,8 @@ auto Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::map_point(
   if(o.error != OK)
     return std::nullopt;
   const internal::Overlay_data& d = o.data;
-  typedef internal::Signpost_core<typename Traits::Layout_kernel> Core;
+  typedef typename Signpost::Layout Layout;
+  typedef internal::Signpost_core<Layout> Core;
   const internal::Triangulation& I = m_sp[P].core().input();
   const Surface_point q = m_sp[P].to_surface_point(p);
   // candidate input faces
@@ -217,33 +218,49 @@ auto Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::map_point(
       h = I.ccw(h);
     } while(h != h0);
   }
+  // The overlay triangle holding q: the first fan triangle (in the order of the candidate faces
+  // and of their polygons) that contains q by the traits' orientation predicate, in the chart of
+  // the face given by the last two barycentric coordinates. The triangles of the fans tile the
+  // face in that chart up to the rounding of their corners, so a point may fall in none of
+  // them (in a sliver gap between two polygons): then the triangle whose smallest barycentric
+  // coordinate of q is largest (the nearest one) is taken.
+  const Layout& layout = m_sp[P].core().layout();
+  bool contained = false;
   double best = -std::numeric_limits<double>::infinity();
   std::array<double, 3> best_b{{0, 0, 0}};
   int best_face = -1;
-  for(int k = 0; k < nf; ++k) {
+  for(int k = 0; k < nf && !contained; ++k) {
     const int F = k < int(small.size()) ? small[k] : faces[k - int(small.size())];
     std::array<double, 3> b;
     if(!Core::in_face(I, q, F, b))
       continue;
-    for(int j = d.face_polygon_offsets[P][F]; j < d.face_polygon_offsets[P][F + 1]; ++j) {
+    const internal::Vec2 pq(b[1], b[2]);
+    for(int j = d.face_polygon_offsets[P][F]; j < d.face_polygon_offsets[P][F + 1] && !contained;
+        ++j) {
       const int poly = d.face_polygons[P][j];
       const int c0 = d.polygon_begin(poly), n = d.polygon_size(poly);
       const std::array<double, 3> x0 = d.corner_barycentric(P, poly, c0);
       std::array<double, 3> x1 = d.corner_barycentric(P, poly, c0 + 1);
       for(int i = 1; i + 1 < n; ++i) {
         const std::array<double, 3> x2 = d.corner_barycentric(P, poly, c0 + i + 1);
-        // 2D chart of the face: the last two barycentric coordinates
-        const double ax = x1[1] - x0[1], ay = x1[2] - x0[2];
-        const double bx = x2[1] - x0[1], by = x2[2] - x0[2];
-        const double px = b[1] - x0[1], py = b[2] - x0[2];
-        const double det = ax * by - ay * bx;
+        const internal::Vec2 p0(x0[1], x0[2]), p1(x1[1], x1[2]), p2(x2[1], x2[2]);
         x1 = x2;
-        if(!(std::abs(det) > 0))
+        const CGAL::Orientation turn = layout.orientation(p0, p1, p2);
+        if(turn == CGAL::COLLINEAR)
           continue;
+        const CGAL::Orientation outside =
+            turn == CGAL::LEFT_TURN ? CGAL::RIGHT_TURN : CGAL::LEFT_TURN;
+        contained = layout.orientation(p0, p1, pq) != outside &&
+                    layout.orientation(p1, p2, pq) != outside &&
+                    layout.orientation(p2, p0, pq) != outside;
+        // barycentric coordinates of q in the triangle (double: a construction)
+        const double ax = p1.x - p0.x, ay = p1.y - p0.y, bx = p2.x - p0.x, by = p2.y - p0.y;
+        const double px = pq.x - p0.x, py = pq.y - p0.y;
+        const double det = ax * by - ay * bx;
         const double l1 = (px * by - py * bx) / det, l2 = (ax * py - ay * px) / det;
         const double l0 = 1 - l1 - l2;
         const double score = std::min(l0, std::min(l1, l2));
-        if(score > best) {
+        if(contained || score > best) {
           best = score;
           best_face = d.polygon_input_face[poly][1 - P];
           const std::array<double, 3> y0 = d.corner_barycentric(1 - P, poly, c0);
@@ -254,6 +271,8 @@ auto Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::map_point(
           for(int c = 0; c < 3; ++c)
             best_b[c] = (w0 * y0[c] + w1 * y1[c] + w2 * y2[c]) / sum;
         }
+        if(contained)
+          break;
       }
     }
   }

@@ -10,7 +10,6 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
 
-#include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -92,9 +91,11 @@ struct Input_mesh : public Input_geometry
     return i < table.size() ? table[i] : null_index;
   }
 
-  /// reads `tm` with the point map `vpm`; returns the first problem found, if any
-  template <class VertexPointMap>
-  Error_code read(const TriangleMesh& g, VertexPointMap vpm) {
+  /// reads `tm` with the point map `vpm`, taking coordinates and the collinearity predicate
+  /// from `traits` (a model of CompatibleIntrinsicTriangulationTraits_3); returns the first
+  /// problem found, if any
+  template <class VertexPointMap, class Traits>
+  Error_code read(const TriangleMesh& g, VertexPointMap vpm, const Traits& traits) {
     tm = &g;
     vimap = CGAL::get_initialized_vertex_index_map(g);
     fimap = CGAL::get_initialized_face_index_map(g);
@@ -129,11 +130,15 @@ struct Input_mesh : public Input_geometry
     vertex_descriptors.assign(nv, vertex_descriptor());
     face_descriptors.assign(nf, face_descriptor());
     positions.assign(nv, {{0, 0, 0}});
+    const typename Traits::Compute_x_3 coord_x = traits.compute_x_3_object();
+    const typename Traits::Compute_y_3 coord_y = traits.compute_y_3_object();
+    const typename Traits::Compute_z_3 coord_z = traits.compute_z_3_object();
     for(vertex_descriptor v : vertices(g)) {
       const int i = index(v);
       vertex_descriptors[i] = v;
       const auto& p = get(vpm, v);
-      positions[i] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+      positions[i] = {
+          {CGAL::to_double(coord_x(p)), CGAL::to_double(coord_y(p)), CGAL::to_double(coord_z(p))}};
       for(double c : positions[i])
         if(!std::isfinite(c))
           return ERROR_NON_FINITE_POINT;
@@ -199,10 +204,9 @@ struct Input_mesh : public Input_geometry
       if(positions[T.source(2 * e)] == positions[T.target(2 * e)])
         return ERROR_DUPLICATE_VERTEX;
 
-    // degenerate faces: exact collinearity test on the input points
-    typedef typename boost::property_traits<VertexPointMap>::value_type Point;
-    typedef typename CGAL::Kernel_traits<Point>::Kernel K;
-    typename K::Collinear_3 collinear = K().collinear_3_object();
+    // degenerate faces: the traits' collinearity test on the input points (exact with an
+    // exact-predicates kernel)
+    const typename Traits::Collinear_3 collinear = traits.collinear_3_object();
     for(face_descriptor f : faces(g)) {
       const halfedge_descriptor h = halfedge(f, g);
       if(collinear(get(vpm, source(h, g)), get(vpm, target(h, g)), get(vpm, target(next(h, g), g))))

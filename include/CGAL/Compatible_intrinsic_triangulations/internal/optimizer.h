@@ -56,7 +56,7 @@ inline Eigen::Matrix2d rotation_2(double a) {
 template <class Cit>
 class Optimizer
 {
-  typedef typename Cit::Traits::Layout_kernel LK;
+  typedef typename Cit::Signpost::Layout LK;
   typedef Signpost_core<LK> Tri;
   typedef Eigen::SparseMatrix<double> Sparse;
 

@@ -52,11 +52,11 @@ struct Plain_mesh
 
 // Copies `tm` into `out` after the input checks of the CIT (Input_mesh::read(): a closed,
 // connected, manifold triangle mesh with finite points and no degenerate face) and the genus-0
-// check of the orbifold embeddings.
-template <class TriangleMesh, class VPM>
-Outcome copy_mesh(const TriangleMesh& tm, VPM vpm, Plain_mesh& out) {
+// check of the orbifold embeddings, with the coordinates and the predicate of `traits`.
+template <class TriangleMesh, class VPM, class Traits>
+Outcome copy_mesh(const TriangleMesh& tm, VPM vpm, const Traits& traits, Plain_mesh& out) {
   Input_mesh<TriangleMesh> in;
-  const Error_code checked = in.read(tm, vpm);
+  const Error_code checked = in.read(tm, vpm, traits);
   if(checked != OK)
     return Outcome(checked, get_error_message(checked));
   const Triangulation& T = in.mesh;

@@ -15,8 +15,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::find_chords(int P, std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::find_chords(int P, std::string& message) {
   collect_chord_ends(P);
   if(m_items.empty())
     return true;
@@ -52,8 +52,8 @@ bool Overlay_builder<LayoutKernel>::find_chords(int P, std::string& message) {
   return true;
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::collect_chord_ends(int P) {
+template <class Layout>
+void Overlay_builder<Layout>::collect_chord_ends(int P) {
   const int m = int(m_border.size());
   m_items.clear();
   for(int b = 0; b < m; ++b)
@@ -80,14 +80,14 @@ void Overlay_builder<LayoutKernel>::collect_chord_ends(int P) {
             [](const Item& x, const Item& y) { return x.E != y.E ? x.E < y.E : x.t < y.t; });
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::inconsistent_chords(std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::inconsistent_chords(std::string& message) {
   return fail(message, "an input edge enters an intrinsic face without leaving it "
                        "(inconsistent crossings)");
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::pair_single_event(int P, std::size_t g0, std::size_t g1) {
+template <class Layout>
+bool Overlay_builder<Layout>::pair_single_event(int P, std::size_t g0, std::size_t g1) {
   const int E = m_items[g0].E;
   const Item* x = nullptr;
   for(std::size_t k = g0; k < g1; ++k)
@@ -134,8 +134,8 @@ bool Overlay_builder<LayoutKernel>::pair_single_event(int P, std::size_t g0, std
   return true;
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::pair_by_parameter(int P, std::size_t g0, std::size_t g1) {
+template <class Layout>
+bool Overlay_builder<Layout>::pair_by_parameter(int P, std::size_t g0, std::size_t g1) {
   const int E = m_items[g0].E;
   for(std::size_t k = g0; k < g1; ++k) {
     const Item& it = m_items[k];

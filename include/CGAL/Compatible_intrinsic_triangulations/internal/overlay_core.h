@@ -61,11 +61,11 @@ namespace internal {
 /// `corresponding_vertex[v]`: the vertex of B's intrinsic mesh corresponding to vertex v of A's;
 /// `corresponding_halfedge[h]`: the halfedge of B corresponding to halfedge h of A (same
 /// source and target), for every live halfedge.
-template <class LayoutKernel>
+template <class Layout>
 class Overlay_builder
 {
 public:
-  typedef Signpost_core<LayoutKernel> Tri;
+  typedef Signpost_core<Layout> Tri;
 
   Overlay_builder(const Tri& a,
                   const Tri& b,
@@ -75,12 +75,26 @@ public:
     , m_vertex_b(corresponding_vertex)
     , m_halfedge_b(corresponding_halfedge) {}
 
+  /// The order of an A-crossing and a B-crossing along one intrinsic edge when their arc-length
+  /// parameters are within `window` of each other. The two parameters come from traces on
+  /// different surfaces, so no common layout exists and no predicate can order them: they are
+  /// compared as numbers. The package's rule is the default, `window` 0 and A first: only
+  /// exact ties are ties, and they put A's crossing first. The other settings exist so that a
+  /// test can show that the other answer to a (near-)tie gives a valid tiling as well.
+  void set_tie_rule(double window, bool b_first) {
+    m_tie_window = window;
+    m_b_first_on_ties = b_first;
+  }
+  /// the number of (A-crossing, B-crossing) pairs met within the tie window by the last build
+  int number_of_ties() const { return m_ties; }
+
   /// builds the overlay; on failure returns an error code and sets `message`. With
   /// `edge_images_only`, only the vertices (with the crossings inside intrinsic faces) and the
   /// edge images are built, the same as in the whole overlay: no polygons, no point location
   /// (the optimizer's preconditioner needs no more).
   Error_code build(Overlay_data& out, std::string& message, bool edge_images_only = false) {
     m_edge_images_only = edge_images_only;
+    m_ties = 0;
     m_out = &out;
     out = Overlay_data();
     out.input = {{&input(0), &input(1)}};
@@ -289,6 +303,9 @@ private:
   // ================================================================ state
   std::array<const Tri*, 2> m_sp;
   bool m_edge_images_only = false;
+  double m_tie_window = 0;        // see set_tie_rule()
+  bool m_b_first_on_ties = false; // see set_tie_rule()
+  int m_ties = 0;                 // pairs met within the tie window
   const std::vector<int>& m_vertex_b;
   const std::vector<int>& m_halfedge_b;
   Overlay_data* m_out = nullptr;

@@ -15,8 +15,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::build_edge_images(std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::build_edge_images(std::string& message) {
   Overlay_data& out = *m_out;
   const Triangulation& T = m_sp[0]->intrinsic();
   for(int P = 0; P < 2; ++P) {

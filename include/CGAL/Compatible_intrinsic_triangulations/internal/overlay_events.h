@@ -15,11 +15,11 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::end_trace_at_face_point(const Triangulation& I,
-                                                            const Tri& S,
-                                                            std::vector<Surface_point>& path,
-                                                            const Surface_point& dst) {
+template <class Layout>
+void Overlay_builder<Layout>::end_trace_at_face_point(const Triangulation& I,
+                                                      const Tri& S,
+                                                      std::vector<Surface_point>& path,
+                                                      const Surface_point& dst) {
   const Surface_point end = path.back();
   while(path.size() > 1 && path.back().is_face())
     path.pop_back();
@@ -54,8 +54,8 @@ void Overlay_builder<LayoutKernel>::end_trace_at_face_point(const Triangulation&
   path.push_back(dst);
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::collect_events(std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::collect_events(std::string& message) {
   const Triangulation& T = m_sp[0]->intrinsic();
   const int ne = T.edges_capacity();
   const int nv = T.vertices_capacity();
@@ -81,8 +81,8 @@ bool Overlay_builder<LayoutKernel>::collect_events(std::string& message) {
   return true;
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::add_intrinsic_vertices() {
+template <class Layout>
+void Overlay_builder<Layout>::add_intrinsic_vertices() {
   const Triangulation& T = m_sp[0]->intrinsic();
   const int ne = T.edges_capacity();
   Overlay_data& out = *m_out;
@@ -103,14 +103,14 @@ void Overlay_builder<LayoutKernel>::add_intrinsic_vertices() {
     m_side[s].assign(ne, Side_trace());
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::trace_edge(int e,
-                                               int s,
-                                               std::vector<Surface_point>& path,
-                                               std::vector<double>& cum,
-                                               std::vector<Event>& ev,
-                                               std::vector<double>& path_s,
-                                               std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::trace_edge(int e,
+                                         int s,
+                                         std::vector<Surface_point>& path,
+                                         std::vector<double>& cum,
+                                         std::vector<Event>& ev,
+                                         std::vector<double>& path_s,
+                                         std::string& message) {
   ev.clear();
   const Tri& S = *m_sp[s];
   const Triangulation& I = input(s);
@@ -169,17 +169,24 @@ bool Overlay_builder<LayoutKernel>::trace_edge(int e,
   return true;
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::merge_events(
-    int e,
-    const std::array<std::vector<Event>, 2>& ev,
-    const std::array<std::vector<Surface_point>, 2>& paths,
-    const std::array<std::vector<double>, 2>& path_s) {
+template <class Layout>
+void Overlay_builder<Layout>::merge_events(int e,
+                                           const std::array<std::vector<Event>, 2>& ev,
+                                           const std::array<std::vector<Surface_point>, 2>& paths,
+                                           const std::array<std::vector<double>, 2>& path_s) {
   Overlay_data& out = *m_out;
-  // merge by s (ties: A first), and locate every event on the other side
+  // merge by s (the tie rule of set_tie_rule(): by default, exact ties put A first), and
+  // locate every event on the other side
   std::size_t i = 0, j = 0;
+  const auto a_first = [this](double sa, double sb) {
+    if(std::abs(sa - sb) <= m_tie_window) {
+      ++m_ties;
+      return !m_b_first_on_ties;
+    }
+    return sa < sb;
+  };
   while(i < ev[0].size() || j < ev[1].size()) {
-    const bool take_a = j == ev[1].size() || (i < ev[0].size() && ev[0][i].s <= ev[1][j].s);
+    const bool take_a = j == ev[1].size() || (i < ev[0].size() && a_first(ev[0][i].s, ev[1][j].s));
     Event x = take_a ? ev[0][i] : ev[1][j];
     x.gap[0] = int(i) + (take_a ? 1 : 0); // a P-event k sits at path point k+1 ...
     x.gap[1] = int(j) + (take_a ? 0 : 1);
@@ -199,13 +206,13 @@ void Overlay_builder<LayoutKernel>::merge_events(
   }
 }
 
-template <class LayoutKernel>
-Surface_point Overlay_builder<LayoutKernel>::point_at(int P,
-                                                      int e,
-                                                      const std::vector<Surface_point>& path,
-                                                      const std::vector<double>& ps,
-                                                      int g,
-                                                      double s) const {
+template <class Layout>
+Surface_point Overlay_builder<Layout>::point_at(int P,
+                                                int e,
+                                                const std::vector<Surface_point>& path,
+                                                const std::vector<double>& ps,
+                                                int g,
+                                                double s) const {
   const Side_trace& st = m_side[P][e];
   const Triangulation& I = input(P);
   if(st.along) {

@@ -16,8 +16,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::build_face(int f, std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::build_face(int f, std::string& message) {
   collect_border(f);
   // ---- chords of both sides
   m_chords.clear();
@@ -40,8 +40,8 @@ bool Overlay_builder<LayoutKernel>::build_face(int f, std::string& message) {
   return walk_polygons(f, message);
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::collect_border(int f) {
+template <class Layout>
+void Overlay_builder<Layout>::collect_border(int f) {
   const Triangulation& T = m_sp[0]->intrinsic();
   const std::array<int, 3> hs = T.face_halfedges(f);
   const std::array<Vec2, 3> L = T.face_layout(f);
@@ -72,14 +72,14 @@ void Overlay_builder<LayoutKernel>::collect_border(int f) {
   }
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::inside(int x, int from, int to) const {
+template <class Layout>
+bool Overlay_builder<Layout>::inside(int x, int from, int to) const {
   const int m = int(m_border.size());
   return x != from && cyc(x - from, m) < cyc(to - from, m);
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::find_crossings() {
+template <class Layout>
+void Overlay_builder<Layout>::find_crossings() {
   m_crossings.clear();
   std::array<std::vector<int>, 2> of_side;
   for(int c = 0; c < int(m_chords.size()); ++c)
@@ -96,8 +96,8 @@ void Overlay_builder<LayoutKernel>::find_crossings() {
     }
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::place_crossings() {
+template <class Layout>
+void Overlay_builder<Layout>::place_crossings() {
   const int nx = int(m_crossings.size());
   for(int x = 0; x < nx; ++x) {
     Crossing& X = m_crossings[x];
@@ -126,8 +126,8 @@ void Overlay_builder<LayoutKernel>::place_crossings() {
   }
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::order_crossings_along_chords() {
+template <class Layout>
+void Overlay_builder<Layout>::order_crossings_along_chords() {
   const int m = int(m_border.size());
   const int nx = int(m_crossings.size());
   const int nc = int(m_chords.size());
@@ -159,8 +159,8 @@ void Overlay_builder<LayoutKernel>::order_crossings_along_chords() {
   }
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::record_chords() {
+template <class Layout>
+void Overlay_builder<Layout>::record_chords() {
   const int nc = int(m_chords.size());
   for(int ci = 0; ci < nc; ++ci) {
     const Chord& c = m_chords[ci];
@@ -174,8 +174,8 @@ void Overlay_builder<LayoutKernel>::record_chords() {
   }
 }
 
-template <class LayoutKernel>
-void Overlay_builder<LayoutKernel>::build_darts() {
+template <class Layout>
+void Overlay_builder<Layout>::build_darts() {
   const int m = int(m_border.size());
   m_darts.clear();
   auto add_edge = [&](int u, int v, int kind_uv, int kind_vu, int chord, int piece) {
@@ -197,8 +197,8 @@ void Overlay_builder<LayoutKernel>::build_darts() {
   }
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::build_rotation_system(std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::build_rotation_system(std::string& message) {
   const int m = int(m_border.size());
   const int nn = m + int(m_crossings.size());
   // rotation system: CCW order of the darts leaving each node
@@ -258,16 +258,16 @@ bool Overlay_builder<LayoutKernel>::build_rotation_system(std::string& message) 
   return true;
 }
 
-template <class LayoutKernel>
-int Overlay_builder<LayoutKernel>::next_dart(int d) const {
+template <class Layout>
+int Overlay_builder<Layout>::next_dart(int d) const {
   const int t = m_darts[d].twin;
   const int u = m_darts[t].from;
   const int lo = m_rot_offsets[u], deg = m_rot_offsets[u + 1] - lo;
   return m_rot[lo + cyc(m_pos[t] - lo - 1, deg)];
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::walk_polygons(int f, std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::walk_polygons(int f, std::string& message) {
   const int m = int(m_border.size());
   m_visited.assign(m_darts.size(), 0);
   const int max_steps = int(m_darts.size());

@@ -16,8 +16,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-int Overlay_builder<LayoutKernel>::face_left_of(int d, int P) const {
+template <class Layout>
+int Overlay_builder<Layout>::face_left_of(int d, int P) const {
   const Dart& D = m_darts[d];
   if(D.kind == 2 || D.kind == 3) {
     const Chord& C = m_chords[D.chord];
@@ -61,8 +61,8 @@ int Overlay_builder<LayoutKernel>::face_left_of(int d, int P) const {
   return st.gap_face[g];
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::emit_polygon(int f, int m, std::string& message) {
+template <class Layout>
+bool Overlay_builder<Layout>::emit_polygon(int f, int m, std::string& message) {
   Overlay_data& out = *m_out;
   // A region bounded by two darts joins the same two nodes by two straight segments in the
   // layout of the face (a chord and a border piece, or chords of both sides): it has no area.
@@ -107,8 +107,8 @@ bool Overlay_builder<LayoutKernel>::emit_polygon(int f, int m, std::string& mess
   return true;
 }
 
-template <class LayoutKernel>
-bool Overlay_builder<LayoutKernel>::build_point_location(std::string&) {
+template <class Layout>
+bool Overlay_builder<Layout>::build_point_location(std::string&) {
   Overlay_data& out = *m_out;
   for(int P = 0; P < 2; ++P) {
     const int nf = input(P).faces_capacity();

@@ -58,12 +58,12 @@ struct Patch_repair_counts
   int not_located = 0;  ///< an embedded vertex is not inside the other side's embedding
 };
 
-template <class LayoutKernel>
+template <class Layout>
 class Patch_repair
 {
-  typedef Cit_core<LayoutKernel> Core;
+  typedef Cit_core<Layout> Core;
   typedef typename Core::Patch Patch;
-  typedef Signpost_core<LayoutKernel> Tri;
+  typedef Signpost_core<Layout> Tri;
 
 public:
   explicit Patch_repair(const Core& core)
@@ -500,7 +500,7 @@ private:
     }
     for(int f : P.faces) {
       const std::array<int, 3> w = t.face_vertices(f);
-      if(!Tri::left_turn(pos.at(w[0]), pos.at(w[1]), pos.at(w[2])))
+      if(!c.tri[P.side].left_turn(pos.at(w[0]), pos.at(w[1]), pos.at(w[2])))
         return false;
     }
     return true;
@@ -586,7 +586,7 @@ private:
         relaxed[s][vi.first] = Vec2(x[2 * vi.second], x[2 * vi.second + 1]);
       for(int f : P[s]->faces) {
         const std::array<int, 3> w = T(s).face_vertices(f);
-        if(!Tri::left_turn(relaxed[s].at(w[0]), relaxed[s].at(w[1]), relaxed[s].at(w[2])))
+        if(!c.tri[s].left_turn(relaxed[s].at(w[0]), relaxed[s].at(w[1]), relaxed[s].at(w[2])))
           return false;
       }
     }

@@ -15,8 +15,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-Error_code Signpost_core<LayoutKernel>::collapse(int h, bool check_only) {
+template <class Layout>
+Error_code Signpost_core<Layout>::collapse(int h, bool check_only) {
   const int u = m_tri.source(h), w = m_tri.target(h);
   if(is_original(w))
     return ERROR_NOT_INSERTED_VERTEX;
@@ -100,8 +100,8 @@ Error_code Signpost_core<LayoutKernel>::collapse(int h, bool check_only) {
   return OK;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::replace_in_face(int old, int by) {
+template <class Layout>
+void Signpost_core<Layout>::replace_in_face(int old, int by) {
   const int f = m_tri.face(old);
   const int p = m_tri.prev(old), n = m_tri.next(old);
   m_tri.next_halfedge[p] = by;
@@ -111,8 +111,8 @@ void Signpost_core<LayoutKernel>::replace_in_face(int old, int by) {
     m_tri.face_halfedge[f] = by;
 }
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::split_vertex(
+template <class Layout>
+int Signpost_core<Layout>::split_vertex(
     int hA, int hB, double d_angle, double d_len, Error_code* error) {
   auto fail = [&](Error_code c) {
     if(error)
@@ -213,11 +213,11 @@ int Signpost_core<LayoutKernel>::split_vertex(
   return pv;
 }
 
-template <class LayoutKernel>
-Error_code Signpost_core<LayoutKernel>::relocate(int v,
-                                                 const Surface_point& p_int,
-                                                 bool check_only,
-                                                 const Surface_point* input_target) {
+template <class Layout>
+Error_code Signpost_core<Layout>::relocate(int v,
+                                           const Surface_point& p_int,
+                                           bool check_only,
+                                           const Surface_point* input_target) {
   if(is_original(v))
     return ERROR_NOT_INSERTED_VERTEX;
   const Surface_point p = reduce(m_tri, p_int);
@@ -274,11 +274,11 @@ Error_code Signpost_core<LayoutKernel>::relocate(int v,
   return OK;
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class ForEachSpoke>
-void Signpost_core<LayoutKernel>::restore_star(int v,
-                                               const Surface_point& location,
-                                               const ForEachSpoke& for_each_spoke) {
+void Signpost_core<Layout>::restore_star(int v,
+                                         const Surface_point& location,
+                                         const ForEachSpoke& for_each_spoke) {
   for_each_spoke([&](int h, double length, double out, double in) {
     m_tri.edge_length[h >> 1] = length;
     m_tri.signpost[h] = out;

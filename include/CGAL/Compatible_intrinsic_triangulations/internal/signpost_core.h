@@ -25,6 +25,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/Error_code.h>
 #include <CGAL/Compatible_intrinsic_triangulations/Signpost_types.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/input_mesh.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/layout_predicates.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/tracing.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
 
@@ -46,17 +47,16 @@ using Compatible_intrinsic_triangulations::Edge_traces;
 using Compatible_intrinsic_triangulations::Input_edge_segment;
 using Compatible_intrinsic_triangulations::Signpost_tolerances;
 
-template <class LayoutKernel>
+template <class Layout>
 class Signpost_core
 {
 public:
-  typedef typename LayoutKernel::Point_2 Point_2;
-
   Signpost_core() = default;
 
-  /// starts as a copy of the input mesh
-  void reset(std::shared_ptr<const Input_geometry> input) {
+  /// starts as a copy of the input mesh; `layout` decides every orientation on 2D layouts
+  void reset(std::shared_ptr<const Input_geometry> input, const Layout& layout) {
     m_input = std::move(input);
+    m_layout = layout;
     m_tri = m_input->mesh;
     const int nv = m_tri.vertices_capacity();
     m_num_original_vertices = nv;
@@ -187,15 +187,17 @@ public:
   /// l opposite in face(2e+1)
   void diamond_layout(int e, Vec2& i, Vec2& j, Vec2& k, Vec2& l) const;
 
-  static Point_2 P(const Vec2& v) { return Point_2(v.x, v.y); }
   /// the strict triangle inequality of three lengths: the invariant of every face. An operation
   /// checks it on the lengths it would store, since a triangle whose layout is a strict left turn
   /// may still round to lengths that violate it when it is nearly flat
   static bool strict_triangle(double a, double b, double c) {
     return a < b + c && b < a + c && c < a + b;
   }
-  static bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
-    return typename LayoutKernel::Orientation_2()(P(a), P(b), P(c)) == CGAL::LEFT_TURN;
+  /// the layout predicates (the traits' orientation) of this triangulation
+  const Layout& layout() const { return m_layout; }
+  /// whether `a`, `b`, `c` make a strict left turn, by the traits' orientation predicate
+  bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) const {
+    return m_layout.left_turn(a, b, c);
   }
 
   /// combinatorial flippability (two distinct faces, both ends keep degree >= 1)
@@ -345,6 +347,7 @@ public:
 
 private:
   std::shared_ptr<const Input_geometry> m_input;
+  Layout m_layout;
   Triangulation m_tri;
   std::vector<Surface_point> m_location;
   std::vector<int> m_on_edge_head; // per input edge

@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::correct_signposts(double threshold) {
+template <class Layout>
+int Signpost_core<Layout>::correct_signposts(double threshold) {
   int corrected = 0;
   std::vector<Surface_point> path;
   for(int e = 0; e < m_tri.edges_capacity(); ++e) {
@@ -38,8 +38,8 @@ int Signpost_core<LayoutKernel>::correct_signposts(double threshold) {
   return corrected;
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::correct_original_edge(int e, const Input_edge_segment& seg) {
+template <class Layout>
+bool Signpost_core<Layout>::correct_original_edge(int e, const Input_edge_segment& seg) {
   const double len = std::abs(seg.t_target - seg.t_source) * input().edge_length[seg.input_edge];
   bool changed = m_tri.edge_length[e] != len;
   m_tri.edge_length[e] = len;
@@ -63,8 +63,8 @@ bool Signpost_core<LayoutKernel>::correct_original_edge(int e, const Input_edge_
   return changed;
 }
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::face_towards(const Surface_point& p, int E) const {
+template <class Layout>
+int Signpost_core<Layout>::face_towards(const Surface_point& p, int E) const {
   const Triangulation& I = input();
   std::array<double, 3> b;
   for(int f : {I.face(2 * E), I.face(2 * E + 1)})
@@ -73,10 +73,10 @@ int Signpost_core<LayoutKernel>::face_towards(const Surface_point& p, int E) con
   return null_index;
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::reaim_halfedge(int h,
-                                                 const std::vector<Surface_point>& path,
-                                                 const Surface_point& dst) {
+template <class Layout>
+bool Signpost_core<Layout>::reaim_halfedge(int h,
+                                           const std::vector<Surface_point>& path,
+                                           const Surface_point& dst) {
   const Triangulation& I = input();
   const Surface_point& src = m_location[m_tri.source(h)];
   if(path.size() < 2)
@@ -136,10 +136,9 @@ bool Signpost_core<LayoutKernel>::reaim_halfedge(int h,
   if(!in_face(I, dst, f, b))
     return false;
   const Vec2 end = b[0] * cur[0] + b[1] * cur[1] + b[2] * cur[2];
-  typename LayoutKernel::Orientation_2 orient;
   for(const auto& pr : portals) {
-    const CGAL::Orientation oa = orient(P(start), P(end), P(pr.first));
-    const CGAL::Orientation ob = orient(P(start), P(end), P(pr.second));
+    const CGAL::Orientation oa = m_layout.orientation(start, end, pr.first);
+    const CGAL::Orientation ob = m_layout.orientation(start, end, pr.second);
     if(oa == CGAL::COLLINEAR || ob == CGAL::COLLINEAR || oa == ob)
       return false;
   }

@@ -15,8 +15,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::diamond_layout(int e, Vec2& i, Vec2& j, Vec2& k, Vec2& l) const {
+template <class Layout>
+void Signpost_core<Layout>::diamond_layout(int e, Vec2& i, Vec2& j, Vec2& k, Vec2& l) const {
   const int h = 2 * e, t = 2 * e + 1;
   const double len = m_tri.edge_length[e];
   i = Vec2(0, 0);
@@ -26,16 +26,16 @@ void Signpost_core<LayoutKernel>::diamond_layout(int e, Vec2& i, Vec2& j, Vec2& 
   l = Vec2(lm.x, -lm.y);
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::is_combinatorially_flippable(int e) const {
+template <class Layout>
+bool Signpost_core<Layout>::is_combinatorially_flippable(int e) const {
   const int h = 2 * e;
   if(m_tri.face(h) == m_tri.face(h ^ 1))
     return false;
   return m_tri.degree_at_least(m_tri.source(h), 2) && m_tri.degree_at_least(m_tri.target(h), 2);
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::is_flippable(int e, double min_rel_area) const {
+template <class Layout>
+bool Signpost_core<Layout>::is_flippable(int e, double min_rel_area) const {
   if(!is_combinatorially_flippable(e))
     return false;
   Vec2 i, j, k, l;
@@ -49,15 +49,15 @@ bool Signpost_core<LayoutKernel>::is_flippable(int e, double min_rel_area) const
   return std::isfinite((k - l).norm());
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::flip(int e) {
+template <class Layout>
+void Signpost_core<Layout>::flip(int e) {
   Vec2 pi_, pj, pk, pl;
   diamond_layout(e, pi_, pj, pk, pl);
   flip(e, pk, pl);
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::flip(int e, const Vec2& pk, const Vec2& pl) {
+template <class Layout>
+void Signpost_core<Layout>::flip(int e, const Vec2& pk, const Vec2& pl) {
   const int h = 2 * e, t = 2 * e + 1;
   const int h1 = m_tri.next(h), h2 = m_tri.next(h1);
   const int t1 = m_tri.next(t), t2 = m_tri.next(t1);
@@ -77,20 +77,18 @@ void Signpost_core<LayoutKernel>::flip(int e, const Vec2& pk, const Vec2& pl) {
   m_tri.update_signpost_from_cw(t);
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class Predicate>
-bool Signpost_core<LayoutKernel>::flip_if_possible(int e,
-                                                   double min_rel_area,
-                                                   const Predicate& allowed) {
+bool Signpost_core<Layout>::flip_if_possible(int e, double min_rel_area, const Predicate& allowed) {
   if(!is_flippable(e, min_rel_area) || !allowed(e))
     return false;
   flip(e);
   return true;
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class Predicate>
-int Signpost_core<LayoutKernel>::flip_to_delaunay(const Predicate& allowed) {
+int Signpost_core<Layout>::flip_to_delaunay(const Predicate& allowed) {
   const int ne = m_tri.edges_capacity();
   std::vector<char> queued(ne, 0);
   std::deque<int> queue;
@@ -124,8 +122,8 @@ int Signpost_core<LayoutKernel>::flip_to_delaunay(const Predicate& allowed) {
   return flips;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::switch_halfedge_sides(int e) {
+template <class Layout>
+void Signpost_core<Layout>::switch_halfedge_sides(int e) {
   const int a = 2 * e, b = 2 * e + 1;
   const int pa = m_tri.prev(a), pb = m_tri.prev(b);
   // next pointers into a and b (a self-loop face may have pa == b or pb == a)

@@ -15,25 +15,25 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-double Signpost_core<LayoutKernel>::input_halfedge_angle(int h) const {
+template <class Layout>
+double Signpost_core<Layout>::input_halfedge_angle(int h) const {
   const Triangulation& I = input();
   const int f = I.face(h);
   return Geodesic_tracer::halfedge_angle_in_face(I.face_layout(f), I.index_in_face(h));
 }
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::shared_input_edge(int f, int g) const {
+template <class Layout>
+int Signpost_core<Layout>::shared_input_edge(int f, int g) const {
   for(int h : input().face_halfedges(f))
     if(input().face(h ^ 1) == g)
       return h >> 1;
   return null_index;
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::convert_direction(const Surface_point& from,
-                                                    const Surface_point& to,
-                                                    double& a) const {
+template <class Layout>
+bool Signpost_core<Layout>::convert_direction(const Surface_point& from,
+                                              const Surface_point& to,
+                                              double& a) const {
   if(from.kind == Surface_point::VERTEX || to.kind == Surface_point::VERTEX)
     return false;
   const Triangulation& I = input();
@@ -75,8 +75,8 @@ bool Signpost_core<LayoutKernel>::convert_direction(const Surface_point& from,
   return false;
 }
 
-template <class LayoutKernel>
-Surface_point Signpost_core<LayoutKernel>::reduce(const Triangulation& T, const Surface_point& p) {
+template <class Layout>
+Surface_point Signpost_core<Layout>::reduce(const Triangulation& T, const Surface_point& p) {
   if(p.is_edge()) {
     if(p.t() == 0)
       return Surface_point::vertex(T.source(2 * p.element));
@@ -102,8 +102,8 @@ Surface_point Signpost_core<LayoutKernel>::reduce(const Triangulation& T, const 
   return p;
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::adjacent(const Surface_point& p, const Surface_point& q) const {
+template <class Layout>
+bool Signpost_core<Layout>::adjacent(const Surface_point& p, const Surface_point& q) const {
   if(p.is_vertex() && q.is_vertex() && p.element == q.element)
     return false;
   const Triangulation& I = input();
@@ -128,8 +128,8 @@ bool Signpost_core<LayoutKernel>::adjacent(const Surface_point& p, const Surface
   return false;
 }
 
-template <class LayoutKernel>
-double Signpost_core<LayoutKernel>::total_area() const {
+template <class Layout>
+double Signpost_core<Layout>::total_area() const {
   double a = 0;
   for(int f = 0; f < m_tri.faces_capacity(); ++f)
     if(m_tri.face_alive(f))
@@ -137,8 +137,8 @@ double Signpost_core<LayoutKernel>::total_area() const {
   return a;
 }
 
-template <class LayoutKernel>
-double Signpost_core<LayoutKernel>::minimum_angle() const {
+template <class Layout>
+double Signpost_core<Layout>::minimum_angle() const {
   double m = pi;
   for(int h = 0; h < m_tri.halfedges_capacity(); ++h)
     if(m_tri.next_halfedge[h] != null_index)

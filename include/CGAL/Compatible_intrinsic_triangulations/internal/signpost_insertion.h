@@ -15,10 +15,10 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::insert_in_face(int f,
-                                                const std::array<double, 3>& b,
-                                                const Surface_point* target) {
+template <class Layout>
+int Signpost_core<Layout>::insert_in_face(int f,
+                                          const std::array<double, 3>& b,
+                                          const Surface_point* target) {
   const std::array<Vec2, 3> c = m_tri.face_layout(f);
   const Vec2 q = b[0] * c[0] + b[1] * c[1] + b[2] * c[2];
   const std::array<int, 3> h = m_tri.face_halfedges(f);
@@ -51,8 +51,8 @@ int Signpost_core<LayoutKernel>::insert_in_face(int f,
   return v;
 }
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::insert_on_edge(int e, double s, const Surface_point* target) {
+template <class Layout>
+int Signpost_core<Layout>::insert_on_edge(int e, double s, const Surface_point* target) {
   const int h = 2 * e, t = 2 * e + 1;
   const int h1 = m_tri.next(h), h2 = m_tri.next(h1); // j->k, k->i
   const int t1 = m_tri.next(t), t2 = m_tri.next(t1); // i->l, l->j
@@ -123,8 +123,8 @@ int Signpost_core<LayoutKernel>::insert_on_edge(int e, double s, const Surface_p
   return m;
 }
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::insert_input_point(const Surface_point& p_in) {
+template <class Layout>
+int Signpost_core<Layout>::insert_input_point(const Surface_point& p_in) {
   const Surface_point p = reduce(input(), p_in);
   if(p.is_vertex())
     return p.element;
@@ -148,8 +148,8 @@ int Signpost_core<LayoutKernel>::insert_input_point(const Surface_point& p_in) {
   return insert_on_edge(hk >> 1, s, &p);
 }
 
-template <class LayoutKernel>
-Error_code Signpost_core<LayoutKernel>::remove_vertex(int v) {
+template <class Layout>
+Error_code Signpost_core<Layout>::remove_vertex(int v) {
   if(is_original(v))
     return ERROR_NOT_INSERTED_VERTEX;
   int deg = m_tri.degree(v);
@@ -193,8 +193,8 @@ Error_code Signpost_core<LayoutKernel>::remove_vertex(int v) {
   return OK;
 }
 
-template <class LayoutKernel>
-Error_code Signpost_core<LayoutKernel>::remove_degree_four_vertex(int v) {
+template <class Layout>
+Error_code Signpost_core<Layout>::remove_degree_four_vertex(int v) {
   std::array<int, 4> s;
   std::array<Vec2, 4> pos;
   s[0] = m_tri.vertex_halfedge[v];
@@ -235,8 +235,8 @@ Error_code Signpost_core<LayoutKernel>::remove_degree_four_vertex(int v) {
   return ERROR_INFEASIBLE_OPERATION;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::resolve_vertex(int v, const Surface_point* target, int from) {
+template <class Layout>
+void Signpost_core<Layout>::resolve_vertex(int v, const Surface_point* target, int from) {
   // directions at the far ends of the spokes
   const int h0 = m_tri.vertex_halfedge[v];
   int s = h0;
@@ -286,8 +286,8 @@ void Signpost_core<LayoutKernel>::resolve_vertex(int v, const Surface_point* tar
   m_tri.accumulate_signposts_ccw(best);
 }
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::new_vertex() {
+template <class Layout>
+int Signpost_core<Layout>::new_vertex() {
   const int v = m_tri.new_vertex();
   if(v >= int(m_location.size())) {
     m_location.resize(v + 1);
@@ -298,8 +298,8 @@ int Signpost_core<LayoutKernel>::new_vertex() {
   return v;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::unlink(int v) {
+template <class Layout>
+void Signpost_core<Layout>::unlink(int v) {
   const Surface_point& p = m_location[v];
   if(!p.is_edge())
     return;
@@ -311,8 +311,8 @@ void Signpost_core<LayoutKernel>::unlink(int v) {
   m_on_edge_next[v] = null_index;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::set_location(int v, const Surface_point& p) {
+template <class Layout>
+void Signpost_core<Layout>::set_location(int v, const Surface_point& p) {
   unlink(v);
   m_location[v] = p;
   if(p.is_edge()) {

@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-int Signpost_core<LayoutKernel>::input_edge_between(int a, int b, double len) const {
+template <class Layout>
+int Signpost_core<Layout>::input_edge_between(int a, int b, double len) const {
   const Triangulation& I = input();
   const int h0 = I.vertex_halfedge[a];
   int best = null_index;
@@ -34,15 +34,14 @@ int Signpost_core<LayoutKernel>::input_edge_between(int a, int b, double len) co
   return best;
 }
 
-template <class LayoutKernel>
-std::optional<double> Signpost_core<LayoutKernel>::parameter_on_input_edge(const Surface_point& p,
-                                                                           int E) const {
+template <class Layout>
+std::optional<double> Signpost_core<Layout>::parameter_on_input_edge(const Surface_point& p,
+                                                                     int E) const {
   return parameter_on_edge(input(), p, E);
 }
 
-template <class LayoutKernel>
-std::optional<Input_edge_segment>
-Signpost_core<LayoutKernel>::partially_original_segment(int e) const {
+template <class Layout>
+std::optional<Input_edge_segment> Signpost_core<Layout>::partially_original_segment(int e) const {
   const Surface_point& p = m_location[m_tri.source(2 * e)];
   const Surface_point& q = m_location[m_tri.target(2 * e)];
   if(p.is_face() || q.is_face())
@@ -68,17 +67,17 @@ Signpost_core<LayoutKernel>::partially_original_segment(int e) const {
   return Input_edge_segment{E, *t0, *t1};
 }
 
-template <class LayoutKernel>
-std::optional<int> Signpost_core<LayoutKernel>::original_input_edge(int e) const {
+template <class Layout>
+std::optional<int> Signpost_core<Layout>::original_input_edge(int e) const {
   const std::optional<Input_edge_segment> s = partially_original_segment(e);
   if(!s || std::min(s->t_source, s->t_target) != 0 || std::max(s->t_source, s->t_target) != 1)
     return std::nullopt;
   return s->input_edge;
 }
 
-template <class LayoutKernel>
-std::optional<Surface_point>
-Signpost_core<LayoutKernel>::preserved_input_edge_point(int E, double t) const {
+template <class Layout>
+std::optional<Surface_point> Signpost_core<Layout>::preserved_input_edge_point(int E,
+                                                                               double t) const {
   const Triangulation& I = input();
   // nearest intrinsic vertices on E below and above t
   int lo = I.source(2 * E), hi = I.target(2 * E);
@@ -114,8 +113,8 @@ Signpost_core<LayoutKernel>::preserved_input_edge_point(int E, double t) const {
   return std::nullopt;
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::is_input_edge_preserved(int E) const {
+template <class Layout>
+bool Signpost_core<Layout>::is_input_edge_preserved(int E) const {
   const Triangulation& I = input();
   const int a = I.source(2 * E), b = I.target(2 * E);
   const int h0 = m_tri.vertex_halfedge[a];

@@ -13,8 +13,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::write_state(std::ostream& os) const {
+template <class Layout>
+void Signpost_core<Layout>::write_state(std::ostream& os) const {
   const Triangulation& t = m_tri;
   for(const std::vector<int>* v :
       {&t.next_halfedge, &t.target_vertex, &t.incident_face, &t.vertex_halfedge, &t.face_halfedge,
@@ -33,8 +33,8 @@ void Signpost_core<LayoutKernel>::write_state(std::ostream& os) const {
   write_block(os, coordinates);
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::read_state(std::istream& is) {
+template <class Layout>
+bool Signpost_core<Layout>::read_state(std::istream& is) {
   Triangulation t;
   std::vector<int> head, next, kind_element;
   std::vector<double> coordinates;
@@ -108,8 +108,8 @@ bool Signpost_core<LayoutKernel>::read_state(std::istream& is) {
   return true;
 }
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::stream_holds(std::istream& is, std::uint64_t bytes) {
+template <class Layout>
+bool Signpost_core<Layout>::stream_holds(std::istream& is, std::uint64_t bytes) {
   const std::istream::pos_type here = is.tellg();
   if(here == std::istream::pos_type(-1))
     return true;
@@ -119,17 +119,17 @@ bool Signpost_core<LayoutKernel>::stream_holds(std::istream& is, std::uint64_t b
   return end != std::istream::pos_type(-1) && end >= here && std::uint64_t(end - here) >= bytes;
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class T>
-void Signpost_core<LayoutKernel>::write_block(std::ostream& os, const std::vector<T>& v) {
+void Signpost_core<Layout>::write_block(std::ostream& os, const std::vector<T>& v) {
   const std::uint64_t n = v.size();
   os.write(reinterpret_cast<const char*>(&n), sizeof n);
   os.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
 }
 
-template <class LayoutKernel>
+template <class Layout>
 template <class T>
-bool Signpost_core<LayoutKernel>::read_block(std::istream& is, std::vector<T>& v) {
+bool Signpost_core<Layout>::read_block(std::istream& is, std::vector<T>& v) {
   std::uint64_t n = 0;
   if(!is.read(reinterpret_cast<char*>(&n), sizeof n) || n > (std::uint64_t(1) << 32) ||
      !stream_holds(is, n * sizeof(T)))

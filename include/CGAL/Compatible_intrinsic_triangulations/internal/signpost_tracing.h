@@ -14,28 +14,26 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-Trace_result Signpost_core<LayoutKernel>::trace_on_input(const Surface_point& start,
-                                                         double angle,
-                                                         double length,
-                                                         std::vector<Surface_point>* path,
-                                                         int max_crossings) const {
+template <class Layout>
+Trace_result Signpost_core<Layout>::trace_on_input(const Surface_point& start,
+                                                   double angle,
+                                                   double length,
+                                                   std::vector<Surface_point>* path,
+                                                   int max_crossings) const {
   return Geodesic_tracer(input()).trace(start, angle, length, path, max_crossings);
 }
 
-template <class LayoutKernel>
-Trace_result
-Signpost_core<LayoutKernel>::trace_on_intrinsic(const Surface_point& start,
-                                                double angle,
-                                                double length,
-                                                std::vector<Surface_point>* path) const {
+template <class Layout>
+Trace_result Signpost_core<Layout>::trace_on_intrinsic(const Surface_point& start,
+                                                       double angle,
+                                                       double length,
+                                                       std::vector<Surface_point>* path) const {
   return Geodesic_tracer(m_tri).trace(start, angle, length, path, 0);
 }
 
-template <class LayoutKernel>
-double Signpost_core<LayoutKernel>::trace_halfedge(int h,
-                                                   std::vector<Surface_point>& path,
-                                                   bool trim) const {
+template <class Layout>
+double
+Signpost_core<Layout>::trace_halfedge(int h, std::vector<Surface_point>& path, bool trim) const {
   const Surface_point& src = m_location[m_tri.source(h)];
   const Surface_point& dst = m_location[m_tri.target(h)];
   if(partially_original_segment(h >> 1)) {
@@ -65,8 +63,8 @@ double Signpost_core<LayoutKernel>::trace_halfedge(int h,
   return err;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::trace_all_edges(Edge_traces& out, bool trim) const {
+template <class Layout>
+void Signpost_core<Layout>::trace_all_edges(Edge_traces& out, bool trim) const {
   const int ne = m_tri.edges_capacity();
   out.offsets.assign(ne + 1, 0);
   out.points.clear();
@@ -82,24 +80,24 @@ void Signpost_core<LayoutKernel>::trace_all_edges(Edge_traces& out, bool trim) c
   out.offsets[ne] = int(out.points.size());
 }
 
-template <class LayoutKernel>
-double Signpost_core<LayoutKernel>::distance(const Surface_point& a, const Surface_point& b) const {
+template <class Layout>
+double Signpost_core<Layout>::distance(const Surface_point& a, const Surface_point& b) const {
   const std::array<double, 3> p = m_input->position(a), q = m_input->position(b);
   return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                    (p[2] - q[2]) * (p[2] - q[2]));
 }
 
-template <class LayoutKernel>
-double Signpost_core<LayoutKernel>::signpost_error(int e) const {
+template <class Layout>
+double Signpost_core<Layout>::signpost_error(int e) const {
   if(partially_original_segment(e))
     return 0;
   const Trace_result r = trace_halfedge_raw(2 * e, nullptr);
   return distance(r.end, m_location[m_tri.target(2 * e)]);
 }
 
-template <class LayoutKernel>
+template <class Layout>
 Surface_point
-Signpost_core<LayoutKernel>::equivalent_point_on_intrinsic(const Surface_point& p_in) const {
+Signpost_core<Layout>::equivalent_point_on_intrinsic(const Surface_point& p_in) const {
   const Triangulation& I = input();
   Surface_point p = reduce(I, p_in);
   if(p.is_vertex())
@@ -123,9 +121,8 @@ Signpost_core<LayoutKernel>::equivalent_point_on_intrinsic(const Surface_point& 
   return r.end;
 }
 
-template <class LayoutKernel>
-Surface_point
-Signpost_core<LayoutKernel>::equivalent_point_on_input(const Surface_point& p_int) const {
+template <class Layout>
+Surface_point Signpost_core<Layout>::equivalent_point_on_input(const Surface_point& p_int) const {
   Surface_point p = reduce(m_tri, p_int);
   if(p.is_vertex())
     return m_location[p.element];
@@ -148,8 +145,8 @@ Signpost_core<LayoutKernel>::equivalent_point_on_input(const Surface_point& p_in
   return trace_on_input(m_location[v], a, len).end;
 }
 
-template <class LayoutKernel>
-void Signpost_core<LayoutKernel>::shortest_corner_vector(
+template <class Layout>
+void Signpost_core<Layout>::shortest_corner_vector(
     const Triangulation& T, const Surface_point& p, int& corner, double& angle, double& len) {
   const std::array<Vec2, 3> c = T.face_layout(p.element);
   const Vec2 q = p.coordinates[0] * c[0] + p.coordinates[1] * c[1] + p.coordinates[2] * c[2];

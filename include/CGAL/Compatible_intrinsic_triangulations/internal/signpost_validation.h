@@ -14,8 +14,8 @@ namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
 namespace internal {
 
-template <class LayoutKernel>
-bool Signpost_core<LayoutKernel>::is_valid(std::ostream* os, double angle_tolerance) const {
+template <class Layout>
+bool Signpost_core<Layout>::is_valid(std::ostream* os, double angle_tolerance) const {
   auto bad = [&](const char* what, int i) {
     if(os)
       *os << "invalid signpost triangulation: " << what << " (element " << i << ")\n";
