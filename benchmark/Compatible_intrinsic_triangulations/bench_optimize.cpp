@@ -65,6 +65,8 @@ void copy_to_exact(const Mesh& in, Exact_mesh& out) {
   }
 }
 
+// the images of the vertices of `source` (locations on the other mesh, whose copy keeps its face
+// indices and first corners) as a map on `copy`, the copy of `source`
 Exact_image_map copy_images(const Mesh& source, Image_map images, Exact_mesh& copy) {
   Exact_image_map out =
       copy.add_property_map<Exact_mesh::Vertex_index, Exact_cit::Face_location>("v:image").first;
@@ -172,7 +174,7 @@ int main(int argc, char** argv) {
       Exact_mesh ea, eb;
       copy_to_exact(a, ea);
       copy_to_exact(b, eb);
-      run<Exact_cit>("vase_epeck", ea, eb, copy_images(a, ai, eb), copy_images(b, bi, ea), steps);
+      run<Exact_cit>("vase_epeck", ea, eb, copy_images(a, ai, ea), copy_images(b, bi, eb), steps);
     }
   }
   for(int n : o.sizes) {
