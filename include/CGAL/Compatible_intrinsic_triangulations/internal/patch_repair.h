@@ -607,24 +607,33 @@ private:
               const std::unordered_map<int, Vec2>& pos,
               const Vec2& q,
               Surface_point& out) const {
+    // the first face of the patch that contains q by the orientation predicate (boundary
+    // included); for a point in none of them (outside the layout by rounding), the face whose
+    // smallest barycentric coordinate of q is largest
     const Triangulation& t = T(P.side);
+    const auto& layout = c.tri[P.side].layout();
     int best = null_index;
     double best_min = -std::numeric_limits<double>::infinity();
     std::array<double, 3> best_b{{0, 0, 0}};
     for(int f : P.faces) {
       const std::array<int, 3> w = t.face_vertices(f);
       const Vec2 a = pos.at(w[0]), b = pos.at(w[1]), d = pos.at(w[2]);
-      const double area = cross(b - a, d - a);
-      if(!(area > 0))
+      if(!layout.left_turn(a, b, d))
         continue;
+      const bool contains = layout.orientation(a, b, q) != CGAL::RIGHT_TURN &&
+                            layout.orientation(b, d, q) != CGAL::RIGHT_TURN &&
+                            layout.orientation(d, a, q) != CGAL::RIGHT_TURN;
+      const double area = cross(b - a, d - a);
       const std::array<double, 3> l{
           {cross(b - q, d - q) / area, cross(d - q, a - q) / area, cross(a - q, b - q) / area}};
       const double lo = std::min({l[0], l[1], l[2]});
-      if(lo > best_min) {
+      if(contains || lo > best_min) {
         best_min = lo;
         best = f;
         best_b = l;
       }
+      if(contains)
+        break;
     }
     if(best == null_index)
       return false;
