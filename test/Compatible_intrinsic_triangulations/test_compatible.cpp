@@ -23,16 +23,6 @@ void scramble_in_faces(const Mesh& m,
   }
 }
 
-/// the location of vertex v of mesh m as an exact vertex point of one of its faces
-Cit::Face_location vertex_location(const Mesh& m, Mesh::Vertex_index v) {
-  const auto f = face(halfedge(v, m), m);
-  std::array<double, 3> w{{0, 0, 0}};
-  int i = 0;
-  for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
-    w[i++] = source(h, m) == v ? 1.0 : 0.0;
-  return {f, w};
-}
-
 } // namespace
 
 TEST_CASE("vase: a CIT from the reference's vertex images", "[compatible][data]") {
@@ -223,10 +213,7 @@ TEST_CASE("the energy of the identity map is 4", "[compatible]") {
   b = a;
   auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
   auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-  for(auto v : vertices(a)) {
-    a_img[v] = vertex_location(b, v);
-    b_img[v] = vertex_location(a, v);
-  }
+  set_identity_images(a, b, a_img, b_img);
   Cit cit(a, b);
   CIT::Initialization_options io;
   io.fix_anchors = true;
@@ -370,10 +357,7 @@ TEST_CASE("FlipFlatPolygon re-triangulates a polygon that differs in B", "[compa
   Mesh b = a;
   auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
   auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-  for(auto v : vertices(a)) {
-    a_img[v] = vertex_location(b, v);
-    b_img[v] = vertex_location(a, v);
-  }
+  set_identity_images(a, b, a_img, b_img);
   Cit base(a, b);
   CIT::Initialization_options io;
   io.fix_anchors = true;
@@ -426,10 +410,7 @@ TEST_CASE("FlipFlatPolygon on flattened polygons with straight corners", "[compa
   Mesh b = a;
   auto a_img = a.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
   auto b_img = b.add_property_map<Mesh::Vertex_index, Cit::Face_location>("v:image").first;
-  for(auto v : vertices(a)) {
-    a_img[v] = vertex_location(b, v);
-    b_img[v] = vertex_location(a, v);
-  }
+  set_identity_images(a, b, a_img, b_img);
   Cit base(a, b);
   CIT::Initialization_options io;
   io.fix_anchors = true;

@@ -813,25 +813,10 @@ void make_subdivided_pair(Pair& p, std::size_t target_faces) {
     p.b.add_face(v[2], m[2], m[1]);
     p.b.add_face(m[0], m[1], m[2]);
   }
-  const auto vertex_on = [](const Mesh& m, Mesh::Vertex_index v) {
-    const auto h = halfedge(v, m); // target(h) == v
-    const auto f = face(h, m);
-    std::array<double, 3> w{{0, 0, 0}};
-    int k = 0;
-    for(auto g : CGAL::halfedges_around_face(halfedge(f, m), m)) {
-      if(source(g, m) == v)
-        w[std::size_t(k)] = 1;
-      ++k;
-    }
-    return Loc(f, w);
-  };
-  for(auto v : vertices(a))
-    p.a_img[v] = vertex_on(p.b, v);
-  for(auto v : vertices(p.b)) {
-    if(std::size_t(v) < num_vertices(a)) {
-      p.b_img[v] = vertex_on(a, v);
-      continue;
-    }
+  // A's vertices are B's first vertices, mapped onto each other; B's midpoints onto A's edges
+  for(auto v : vertices(a)) {
+    p.a_img[v] = vertex_location(p.b, v);
+    p.b_img[v] = vertex_location(a, v);
   }
   for(auto e : edges(a)) {
     const auto h = halfedge(e, a);

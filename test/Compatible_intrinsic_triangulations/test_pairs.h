@@ -73,6 +73,28 @@ struct Overlay_locations
   Mesh::Property_map<Mesh::Halfedge_index, Loc> corner_a, corner_b;
 };
 
+/// the location of vertex v of mesh m as an exact vertex point of one of its faces
+inline Loc vertex_location(const Mesh& m, Mesh::Vertex_index v) {
+  const auto f = face(halfedge(v, m), m);
+  std::array<double, 3> w{{0, 0, 0}};
+  int i = 0;
+  for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+    w[std::size_t(i++)] = source(h, m) == v ? 1.0 : 0.0;
+  return {f, w};
+}
+
+/// the identity map between two meshes with the same vertices: vertex i of each on vertex i of
+/// the other
+inline void set_identity_images(const Mesh& a,
+                                const Mesh& b,
+                                Mesh::Property_map<Mesh::Vertex_index, Loc> a_img,
+                                Mesh::Property_map<Mesh::Vertex_index, Loc> b_img) {
+  for(auto v : vertices(a)) {
+    a_img[v] = vertex_location(b, v);
+    b_img[v] = vertex_location(a, v);
+  }
+}
+
 /// extracts the overlay mesh of the built `cit` into the empty `overlay` and checks that it tiles
 /// both surfaces: closed and valid, with the Euler characteristic of A, and its polygons (each in
 /// one face of A and one of B, their corners located there) have areas adding up to the areas of
