@@ -2,6 +2,8 @@
 #include "test_pairs.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <random>
 #include <unordered_map>
 
@@ -281,6 +283,35 @@ TEST_CASE("CIT input errors", "[compatible]") {
     CHECK(again.statistics().separated_images == 0);
     CHECK(again.energy() == cit.energy());
   }
+  SECTION("an image that is not a location on the other mesh") {
+    const auto v0 = *vertices(a).begin();
+    const Cit::Face_location good = a_img[v0];
+    const std::vector<Cit::Face_location> bad = {
+        {Mesh::Face_index(), good.second}, // the null face
+        {Mesh::Face_index(std::uint32_t((std::max)(num_faces(a), num_faces(b)) + 7)),
+         good.second},                    // no such face
+        {good.first, {{-0.5, 1.0, 0.5}}}, // a negative weight
+        {good.first, {{0.0, 0.0, 0.0}}},  // weights summing to zero
+        {good.first, {{std::numeric_limits<double>::quiet_NaN(), 0.5, 0.5}}},
+        {good.first, {{std::numeric_limits<double>::infinity(), 0.5, 0.5}}}};
+    for(const Cit::Face_location& loc : bad) {
+      a_img[v0] = loc;
+      Cit cit(a, b);
+      const CIT::Error_code ec = cit.initialize(a_img, b_img);
+      INFO(cit.message());
+      REQUIRE(ec == CIT::ERROR_INCONSISTENT_VERTEX_IMAGES);
+      CHECK(cit.message().find("vertex 0 of A is not a location on B") != std::string::npos);
+      CHECK(!cit.is_compatible());
+      CHECK(cit.overlay_status() == CIT::ERROR_NOT_COMPATIBLE);
+    }
+    // a valid CIT refuses to map a point of B that is not a location, and maps the given one
+    a_img[v0] = good;
+    Cit cit(a, b);
+    REQUIRE(cit.initialize(a_img, b_img) == CIT::OK);
+    for(const Cit::Face_location& loc : bad)
+      CHECK(!cit.map_to_a(loc));
+    CHECK(cit.map_to_a(good));
+  }
 }
 
 TEST_CASE("a failed CIT describes what is left", "[compatible]") {
@@ -433,42 +464,43 @@ TEST_CASE("FlipFlatPolygon on flattened polygons with straight corners", "[compa
     const auto h = halfedge(u, w, a);
     return h.second ? int(std::size_t(edge(h.first, a))) : -1;
   };
+  // flips on B the two diagonals of squares (s, t) and (s + 1, t) and the grid edge between
+  // them, (s + 1, t)-(s + 1, t + 1); returns false if one of them cannot be flipped
+  const auto make_rectangle = [&](std::size_t s, std::size_t t, Cit& cit,
+                                  std::array<int, 3>& flipped) {
+    const Mesh::Vertex_index p00 = lattice_vertex(s, t), p10 = lattice_vertex(s + 1, t),
+                             p20 = lattice_vertex(s + 2, t), p01 = lattice_vertex(s, t + 1),
+                             p11 = lattice_vertex(s + 1, t + 1), p21 = lattice_vertex(s + 2, t + 1);
+    REQUIRE(p00 != Mesh::null_vertex());
+    REQUIRE(p21 != Mesh::null_vertex());
+    flipped = {{std::max(edge_index(p00, p11), edge_index(p10, p01)),
+                std::max(edge_index(p10, p21), edge_index(p20, p11)), edge_index(p10, p11)}};
+    auto& c = cit.core();
+    for(int e : flipped) {
+      REQUIRE(e >= 0);
+      if(!c.flippable(1, e))
+        return false;
+      c.do_flip(1, e);
+    }
+    REQUIRE(c.count_incompatible_edges() == 3);
+    return true;
+  };
   int tested = 0, repeated = 0;
   std::vector<std::vector<int>> fans; // the edges made by each case of the first run
   for(int run = 0; run < 2; ++run) {
     for(std::size_t s = 0; s + 2 <= k[1]; ++s)
       for(std::size_t t = 0; t + 1 <= k[2]; ++t) {
-        // squares (s, t) and (s + 1, t); the grid edge between them is (s + 1, t)-(s + 1, t + 1)
-        const Mesh::Vertex_index p00 = lattice_vertex(s, t), p10 = lattice_vertex(s + 1, t),
-                                 p20 = lattice_vertex(s + 2, t), p01 = lattice_vertex(s, t + 1),
-                                 p11 = lattice_vertex(s + 1, t + 1),
-                                 p21 = lattice_vertex(s + 2, t + 1);
-        REQUIRE(p00 != Mesh::null_vertex());
-        REQUIRE(p21 != Mesh::null_vertex());
-        const int d1 = std::max(edge_index(p00, p11), edge_index(p10, p01));
-        const int d2 = std::max(edge_index(p10, p21), edge_index(p20, p11));
-        const int shared = edge_index(p10, p11);
-        REQUIRE(d1 >= 0);
-        REQUIRE(d2 >= 0);
-        REQUIRE(shared >= 0);
         Cit cit = base;
+        std::array<int, 3> flipped;
+        if(!make_rectangle(s, t, cit, flipped))
+          continue;
         auto& c = cit.core();
-        if(!c.flippable(1, d1))
-          continue;
-        c.do_flip(1, d1);
-        if(!c.flippable(1, d2))
-          continue;
-        c.do_flip(1, d2);
-        if(!c.flippable(1, shared))
-          continue;
-        c.do_flip(1, shared);
-        REQUIRE(c.count_incompatible_edges() == 3);
         REQUIRE(c.flip_flat_polygons() > 0);
         REQUIRE(c.count_incompatible_edges() == 0);
         for(int side = 0; side < 2; ++side)
           REQUIRE(c.tri[side].is_valid());
         std::vector<int> made;
-        for(int e : {d1, d2, shared})
+        for(int e : flipped)
           for(int side = 0; side < 2; ++side)
             made.push_back(c.T(side).target(2 * e) * 100000 + c.T(side).source(2 * e));
         if(run == 0)
@@ -480,6 +512,52 @@ TEST_CASE("FlipFlatPolygon on flattened polygons with straight corners", "[compa
   }
   REQUIRE(tested >= 12); // at least 6 rectangles, twice
   CHECK(repeated * 2 == tested);
+
+  // The rollback: with a flip margin (the smallest area fraction of a new triangle in its
+  // diamond) too large for some of B's flips but not for A's, an apex can fan A and then fail
+  // on B. Both sides must then be rolled back: the polygon is either fanned from another apex on
+  // both sides, or left exactly as it was on both.
+  const auto connectivity = [](const Cit& cit) {
+    // the two ends of every edge, on both sides (a flip made and undone may swap the ends of
+    // the edge's halfedges)
+    std::vector<std::pair<int, int>> ends;
+    for(int side = 0; side < 2; ++side) {
+      const auto& t = cit.core().T(side);
+      for(int e = 0; 2 * e < t.halfedges_capacity(); ++e) {
+        const int u = t.source(2 * e), w = t.target(2 * e);
+        ends.emplace_back(std::min(u, w), std::max(u, w));
+      }
+    }
+    return ends;
+  };
+  int rolled_back = 0, fanned = 0;
+  for(double margin : {0.2, 0.3, 0.35, 0.4, 0.45})
+    for(std::size_t s = 0; s + 2 <= k[1]; ++s)
+      for(std::size_t t = 0; t + 1 <= k[2]; ++t) {
+        Cit cit = base;
+        std::array<int, 3> flipped;
+        if(!make_rectangle(s, t, cit, flipped))
+          continue;
+        auto& c = cit.core();
+        c.flip_eps = margin;
+        const auto before = connectivity(cit);
+        const long flips_before = c.flip_counter;
+        c.flip_flat_polygons();
+        for(int side = 0; side < 2; ++side)
+          REQUIRE(c.tri[side].is_valid());
+        if(c.count_incompatible_edges() == 0) {
+          ++fanned;
+          continue;
+        }
+        INFO("margin " << margin << ", rectangle (" << s << ", " << t << ")");
+        REQUIRE(c.count_incompatible_edges() == 3);
+        REQUIRE(connectivity(cit) == before);
+        if(c.flip_counter > flips_before) // flips were made on a side, then undone
+          ++rolled_back;
+      }
+  WARN("FlipFlatPolygon with flip margins 0.2 to 0.45: " << fanned << " rectangles fanned, "
+                                                         << rolled_back << " rolled back");
+  CHECK(rolled_back > 0);
 }
 
 TEST_CASE("merge patterns resolve an inconsistent vertex pair", "[compatible]") {

@@ -345,3 +345,25 @@ TEST_CASE("a layout kernel other than the default", "[traits]") {
   CHECK(floating_layouts.triangulation(0).number_of_edges() ==
         exact_layouts.triangulation(0).number_of_edges());
 }
+
+// ---------------------------------------------------------------------------------------------
+// a CGAL kernel is itself a model of the concept (it has every member, and is its own layout
+// kernel): passed as `geom_traits`, it gives the CIT of the default traits
+
+TEST_CASE("a CGAL kernel as the traits class", "[traits]") {
+  typedef CIT::Compatible_intrinsic_triangulation_3<cit_test::Mesh, IK> Kernel_cit;
+  static_assert(std::is_same<Kernel_cit::Traits, IK>::value, "");
+  cit_test::Pair p;
+  cit_test::make_generated_pair(p, 400, 1);
+  cit_test::Cit by_default(p.a, p.b);
+  Kernel_cit by_kernel(p.a, p.b, CGAL::parameters::geom_traits(IK()),
+                       CGAL::parameters::geom_traits(IK()));
+  REQUIRE(by_default.initialize(p.a_img, p.b_img) == CIT::OK);
+  REQUIRE(by_kernel.initialize(p.a_img, p.b_img) == CIT::OK);
+  REQUIRE(by_kernel.is_valid(p.a_img, p.b_img));
+  CHECK(by_kernel.energy() == by_default.energy());
+  CHECK(by_kernel.triangulation(0).number_of_edges() ==
+        by_default.triangulation(0).number_of_edges());
+  REQUIRE(by_kernel.overlay_status() == CIT::OK);
+  CHECK(by_kernel.overlay_status() == by_default.overlay_status());
+}

@@ -27,13 +27,18 @@ vertex split, vertex relocation, the fans of FlipToCompatible in a flattened pol
 embeddings of patch repair) lays the triangles involved out isometrically in the plane, computed
 once in `double`, and asks `Orientation_2` whether each new triangle is positively oriented; the
 correction of a signpost asks it whether a re-aimed segment crosses each edge of its strip of
-faces, and the map between the surfaces (`Compatible_intrinsic_triangulation_3::map_to_b()`)
+faces, the tracing of geodesics asks it whether a segment ends in each face it crosses and
+through which edge or corner it leaves, and the map between the surfaces (`Compatible_intrinsic_triangulation_3::map_to_b()`)
 asks it in which overlay triangle a point lies. With an exact `Orientation_2` (the default) these
 decisions are exact for the given double coordinates, so two decisions on one layout never
 contradict each other. No tolerance is used in a validity test.
 
 \cgalHasModel
 `CGAL::Compatible_intrinsic_triangulations::Compatible_intrinsic_triangulation_traits_3`
+\cgalHasModel
+any CGAL kernel, such as `CGAL::Exact_predicates_inexact_constructions_kernel`: it has every
+member, and is then its own layout kernel (with EPECK, the layouts' orientation predicate is
+filtered in the same way as with EPICK; its constructions are not used for layouts)
 
 \sa `CGAL::Exact_predicates_inexact_constructions_kernel`
 */

@@ -198,6 +198,16 @@ public:
       given[s].resize(P.number_of_original_vertices());
       for(int i = 0; i < P.number_of_original_vertices(); ++i) {
         given[s][i] = s == 0 ? get(a_to_b, P.input_vertex(i)) : get(b_to_a, P.input_vertex(i));
+        if(!m_fresh[1 - s].is_valid_location(given[s][i])) {
+          invalidate_overlay();
+          m_core.valid = false;
+          const char* names[2] = {"A", "B"};
+          m_message = std::string("the image of vertex ") + std::to_string(i) + " of " + names[s] +
+                      " is not a location on " + names[1 - s] +
+                      " (a face of that mesh and finite, non-negative weights with a positive "
+                      "sum)";
+          return ERROR_INCONSISTENT_VERTEX_IMAGES;
+        }
         Face_location loc = given[s][i];
         for(auto& w : loc.second)
           if(w < options.zero_weight)
@@ -568,9 +578,10 @@ public:
   }
 
   /// returns the image on B of a point `p` of A (a `Face_location` on A), or nothing if
-  /// `overlay_status()` is not `OK`. The result is exact at the overlay vertices and linear
-  /// inside each overlay polygon (on a fan of triangles from its first corner), so `map_to_a()`
-  /// inverts it up to rounding.
+  /// `overlay_status()` is not `OK` or `p` is not a location on A (see
+  /// `Signpost_intrinsic_triangulation_3::is_valid_location()`). The result is exact at the overlay
+  /// vertices and linear inside each overlay polygon (on a fan of triangles from its first corner),
+  /// so `map_to_a()` inverts it up to rounding.
   std::optional<Face_location> map_to_b(const Face_location& p) const { return map_point(0, p); }
   /// returns the image on A of a point `p` of B; see `map_to_b()`
   std::optional<Face_location> map_to_a(const Face_location& p) const { return map_point(1, p); }

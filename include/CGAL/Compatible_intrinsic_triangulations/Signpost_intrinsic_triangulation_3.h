@@ -15,6 +15,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -269,9 +270,25 @@ public:
     return {m_input->face_descriptors[f], {{FT(b[0]), FT(b[1]), FT(b[2])}}};
   }
 
+  /// returns whether `loc` is a point of the input mesh: its face is a face of the mesh (not
+  /// the null face, a removed face or a face of another mesh) and its weights are finite and
+  /// non-negative with a positive sum. `to_surface_point()` requires this.
+  bool is_valid_location(const Face_location& loc) const {
+    if(!m_input || m_input->checked_index(loc.first) == internal::null_index)
+      return false;
+    double sum = 0;
+    for(const FT& w : loc.second) {
+      const double d = CGAL::to_double(w);
+      if(!std::isfinite(d) || d < 0)
+        return false;
+      sum += d;
+    }
+    return sum > 0 && std::isfinite(sum);
+  }
+
   /// converts a `Face_location` on the input mesh to a reduced `Surface_point`: the weights are
   /// divided by their sum, and exact zero and one weights turn it into an edge or vertex point
-  /// \pre the weights are non-negative with a positive sum
+  /// \pre `is_valid_location(loc)`
   Surface_point to_surface_point(const Face_location& loc) const {
     const int f = m_input->index(loc.first);
     std::array<double, 3> b{{CGAL::to_double(loc.second[0]), CGAL::to_double(loc.second[1]),

@@ -187,7 +187,7 @@ template <class TriangleMesh, class Traits_>
 auto Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::map_point(
     int P, const Face_location& p) const -> std::optional<Face_location> {
   const Overlay_cache& o = overlay();
-  if(o.error != OK)
+  if(o.error != OK || !m_sp[P].is_valid_location(p))
     return std::nullopt;
   const internal::Overlay_data& d = o.data;
   typedef typename Signpost::Layout Layout;

@@ -83,6 +83,13 @@ struct Input_mesh : public Input_geometry
   int index(vertex_descriptor v) const { return vertex_index[get(vimap, v)]; }
   int index(face_descriptor f) const { return face_index[get(fimap, f)]; }
   int index(halfedge_descriptor h) const { return halfedge_index[get(himap, h)]; }
+  // the compact index of `f`, or `null_index` if `f` is the null face or not a face of the mesh
+  // (a descriptor of another mesh, or of a removed face)
+  int checked_index(face_descriptor f) const {
+    if(f == boost::graph_traits<TriangleMesh>::null_face())
+      return null_index;
+    return checked_index(face_index, get(fimap, f));
+  }
 
   // the compact index stored at `raw` in `table`, or `null_index` if `raw` is not listed
   template <class Raw>

@@ -159,8 +159,7 @@ bool Signpost_core<Layout>::reaim_halfedge(int h,
       ++i;
     const std::array<Vec2, 3> c0 = I.face_layout(f0);
     const double ca = I.corner_angle(fh[i]);
-    double rel =
-        standardize_angle(angle_face - Geodesic_tracer::halfedge_angle_in_face(c0, i), two_pi);
+    double rel = standardize_angle(angle_face - layout_halfedge_angle(c0, i), two_pi);
     if(rel > pi + 0.5 * ca)
       rel = 0;
     rel = std::clamp(rel, 0.0, ca);

@@ -19,7 +19,7 @@ template <class Layout>
 double Signpost_core<Layout>::input_halfedge_angle(int h) const {
   const Triangulation& I = input();
   const int f = I.face(h);
-  return Geodesic_tracer::halfedge_angle_in_face(I.face_layout(f), I.index_in_face(h));
+  return layout_halfedge_angle(I.face_layout(f), I.index_in_face(h));
 }
 
 template <class Layout>

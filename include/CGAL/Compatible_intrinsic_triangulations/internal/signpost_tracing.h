@@ -20,7 +20,8 @@ Trace_result Signpost_core<Layout>::trace_on_input(const Surface_point& start,
                                                    double length,
                                                    std::vector<Surface_point>* path,
                                                    int max_crossings) const {
-  return Geodesic_tracer(input()).trace(start, angle, length, path, max_crossings);
+  return Geodesic_tracer<Layout>(input(), m_layout)
+      .trace(start, angle, length, path, max_crossings);
 }
 
 template <class Layout>
@@ -28,7 +29,7 @@ Trace_result Signpost_core<Layout>::trace_on_intrinsic(const Surface_point& star
                                                        double angle,
                                                        double length,
                                                        std::vector<Surface_point>* path) const {
-  return Geodesic_tracer(m_tri).trace(start, angle, length, path, 0);
+  return Geodesic_tracer<Layout>(m_tri, m_layout).trace(start, angle, length, path, 0);
 }
 
 template <class Layout>

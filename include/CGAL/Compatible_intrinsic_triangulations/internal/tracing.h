@@ -13,10 +13,24 @@
 // Passing exactly through a vertex and running exactly along an edge are handled explicitly:
 // a geodesic reaching a vertex leaves it "straight", with equal angles on both sides (the
 // rescaled direction turned by pi), and a direction equal to a signpost runs along that edge.
+//
+// Decisions. Inside a face, every combinatorial decision is an orientation predicate of the
+// layout kernel (Layout::orientation) on the face's layout: whether the segment ends in the
+// closed face (the side of its end point from each edge it may leave by), and where it leaves:
+// across the one edge its end is beyond, or, if the end is beyond two edges, as the line of the
+// segment passes their common corner (on its left, on its right, or exactly through it). A
+// start at a corner whose direction the predicate does not put strictly inside the corner runs
+// along the side it rounds onto. The crossing's
+// parameters along the edge and along the segment are then constructed in doubles and clamped
+// to agree with the predicates: a crossing strictly inside an edge never rounds to its ends.
 
 #include <CGAL/Compatible_intrinsic_triangulations/internal/triangulation.h>
 
+#include <CGAL/enum.h>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -35,6 +49,14 @@ struct Trace_result
   bool truncated = false;
 };
 
+/// angle of the halfedge vector of the `i`-th halfedge of a face, in its layout `c`
+inline double layout_halfedge_angle(const std::array<Vec2, 3>& c, int i) {
+  return (c[(i + 1) % 3] - c[i]).arg();
+}
+
+/// traces straightest geodesics on a Triangulation; `Layout` is a Layout_predicates class
+/// (internal/layout_predicates.h), whose orientation predicate takes the decisions in each face
+template <class Layout>
 class Geodesic_tracer
 {
 public:
@@ -45,9 +67,14 @@ public:
   /// the direction of a trace across an edge, in radians from the edge, is kept within
   /// [min_crossing_angle, pi - min_crossing_angle], so that it enters the next face
   static constexpr double min_crossing_angle = 1e-12;
+  /// a crossing that the predicates put strictly inside an edge has its parameter along the
+  /// edge kept in [smallest_edge_parameter, 1 - smallest_edge_parameter], so that its rounding
+  /// never makes it the edge's end vertex
+  static constexpr double smallest_edge_parameter = std::numeric_limits<double>::epsilon();
 
-  explicit Geodesic_tracer(const Triangulation& t)
-    : T(t) {}
+  Geodesic_tracer(const Triangulation& t, const Layout& layout)
+    : T(t)
+    , m_layout(layout) {}
 
   /// traces a geodesic of the given `length` from `start` in direction `angle` (start frame).
   /// If `path` is not null it receives [start, crossings (edge points or vertex points), end].
@@ -86,11 +113,6 @@ public:
     }
     finish(r);
     return r;
-  }
-
-  /// angle of the halfedge vector of `h` in the layout of face(h)
-  static double halfedge_angle_in_face(const std::array<Vec2, 3>& c, int i) {
-    return (c[(i + 1) % 3] - c[i]).arg();
   }
 
 private:
@@ -173,7 +195,7 @@ private:
     const std::array<Vec2, 3> c = T.face_layout(f);
     std::array<double, 3> b{{0, 0, 0}};
     b[i] = 1;
-    return in_face(f, b, halfedge_angle_in_face(c, i) + flat, length, Entry{Entry::FROM_VERTEX, i});
+    return in_face(f, b, layout_halfedge_angle(c, i) + flat, length, Entry{Entry::FROM_VERTEX, i});
   }
 
   Trace_result from_edge(int e, double t, double angle, double length) const {
@@ -193,16 +215,14 @@ private:
     b[i] = 1.0 - t_h;
     b[(i + 1) % 3] = t_h;
     if(t_h == 0)
-      return in_face(f, b, halfedge_angle_in_face(c, i) + rel, length,
-                     Entry{Entry::FROM_VERTEX, i});
+      return in_face(f, b, layout_halfedge_angle(c, i) + rel, length, Entry{Entry::FROM_VERTEX, i});
     if(t_h == 1) {
       // the start is the halfedge's target: the direction is measured from the reversed next
       // halfedge's frame; express it at that corner
       const int j = (i + 1) % 3;
-      return in_face(f, b, halfedge_angle_in_face(c, i) + rel, length,
-                     Entry{Entry::FROM_VERTEX, j});
+      return in_face(f, b, layout_halfedge_angle(c, i) + rel, length, Entry{Entry::FROM_VERTEX, j});
     }
-    return in_face(f, b, halfedge_angle_in_face(c, i) + rel, length, Entry{Entry::FROM_EDGE, i});
+    return in_face(f, b, layout_halfedge_angle(c, i) + rel, length, Entry{Entry::FROM_EDGE, i});
   }
 
   Trace_result
@@ -245,50 +265,82 @@ private:
         }
       }
       std::array<double, 3> q{{b[0] + delta[0], b[1] + delta[1], b[2] + delta[2]}};
-      // first edge hit along the ray
-      int hit = -1, tie = -1;
-      double s_min = 2;
-      for(int i = 0; i < 3; ++i) {
-        if(!hittable[i] || !(q[i] < 0))
-          continue;
-        const double s = b[i] / (b[i] - q[i]);
-        if(s < s_min) {
-          s_min = s;
-          hit = i;
-          tie = -1;
-        } else if(s == s_min) {
-          tie = i;
-        }
+      // the segment from the start P to the end Q in the face's layout
+      const Vec2 P = entry.kind == Entry::FROM_VERTEX ? c[entry.index] : combine(c, b);
+      const Vec2 Q = combine(c, q);
+      // from a corner, a direction that the layout does not put strictly inside the corner runs
+      // along the corner's side (or is rounded onto it)
+      if(entry.kind == Entry::FROM_VERTEX) {
+        const int k = entry.index, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        if(m_layout.orientation(P, Q, c[k1]) != CGAL::RIGHT_TURN)
+          return along_edge(T.face_halfedges(f)[k], 0.0, length);
+        if(m_layout.orientation(P, Q, c[k2]) != CGAL::LEFT_TURN)
+          return along_edge(T.twin(T.face_halfedges(f)[k2]), 0.0, length);
       }
-      if(hit < 0) {
-        // the end lies in this (closed) face
+      // does the segment end in the closed face: Q is not on the outer side of an edge that it
+      // may leave by (the entry edge and the sides of the entry corner cannot be left)
+      bool leaves = false;
+      std::array<CGAL::Orientation, 3> end_side{
+          {CGAL::LEFT_TURN, CGAL::LEFT_TURN, CGAL::LEFT_TURN}};
+      for(int i = 0; i < 3; ++i)
+        if(hittable[i]) {
+          end_side[i] = m_layout.orientation(c[(i + 1) % 3], c[(i + 2) % 3], Q);
+          leaves = leaves || end_side[i] == CGAL::RIGHT_TURN;
+        }
+      if(!leaves) {
+        // the end lies in this closed face; on an edge's line, it is on the edge
         for(int i = 0; i < 3; ++i)
-          q[i] = std::max(q[i], 0.0);
+          q[i] = end_side[i] == CGAL::COLLINEAR ? 0.0 : std::max(q[i], 0.0);
         const double sum = q[0] + q[1] + q[2];
         Trace_result r;
         r.end = Surface_point::face(f, q[0] / sum, q[1] / sum, q[2] / sum);
         r.arrival_angle = dir;
         return r;
       }
-      s_min = std::clamp(s_min, 0.0, 1.0);
-      const double left = (1.0 - s_min) * length;
-      if(tie >= 0) {
-        // the ray runs exactly through the corner shared by the two hit edges
-        const int corner = 3 - hit - tie;
-        return reach_corner(f, c, corner, dir, left);
+      // where it leaves: across the one edge that Q is beyond, or, if Q is beyond two edges (in
+      // the angle opposite their common corner), as the line of the segment passes that corner
+      int hit = -1, corner = -1;
+      int beyond[2], n_beyond = 0;
+      for(int i = 0; i < 3; ++i)
+        if(end_side[i] == CGAL::RIGHT_TURN)
+          beyond[std::min(n_beyond++, 1)] = i;
+      if(n_beyond == 1)
+        hit = beyond[0];
+      else if(n_beyond == 2) {
+        const int x = beyond[0], y = beyond[1], shared = 3 - x - y;
+        // the edge opposite x runs from corner x + 1 to corner x + 2: it ends at the shared
+        // corner if x + 2 is that corner, and is left there when the corner is on the left of PQ
+        const CGAL::Orientation side = m_layout.orientation(P, Q, c[shared]);
+        const bool x_ends_at_shared = (x + 2) % 3 == shared;
+        if(side == CGAL::COLLINEAR)
+          corner = shared;
+        else
+          hit = (side == CGAL::LEFT_TURN) == x_ends_at_shared ? x : y;
+      } else { // beyond the three edges: the layout is not a triangle
+        Trace_result r;
+        r.end = Surface_point::face(f, b[0], b[1], b[2]);
+        r.arrival_angle = dir;
+        r.truncated = true;
+        return r;
       }
+      if(corner >= 0) {
+        // the segment runs exactly through a corner
+        const Vec2 PQ = Q - P;
+        const double s = std::clamp(dot(c[corner] - P, PQ) / dot(PQ, PQ), 0.0, 1.0);
+        return reach_corner(f, c, corner, dir, (1.0 - s) * length);
+      }
+      // it crosses the edge opposite corner `hit`, strictly inside it
+      const double s_min = q[hit] < 0 ? std::clamp(b[hit] / (b[hit] - q[hit]), 0.0, 1.0) : 1.0;
+      const double left = (1.0 - s_min) * length;
       std::array<double, 3> p;
       for(int i = 0; i < 3; ++i)
         p[i] = b[i] + s_min * delta[i];
       const int i1 = (hit + 1) % 3, i2 = (hit + 2) % 3;
       const double denom = std::max(p[i1], 0.0) + std::max(p[i2], 0.0);
-      double t = denom > 0 ? std::clamp(std::max(p[i2], 0.0) / denom, 0.0, 1.0) : 0.5;
-      if(t == 0)
-        return reach_corner(f, c, i1, dir, left);
-      if(t == 1)
-        return reach_corner(f, c, i2, dir, left);
-      const int h = T.face_halfedges(f)[i1]; // halfedge from corner i1 to corner i2
-      const double rel = dir - halfedge_angle_in_face(c, i1); // in (-pi, 0) mod 2pi
+      double t = denom > 0 ? std::max(p[i2], 0.0) / denom : 0.5;
+      t = std::clamp(t, smallest_edge_parameter, 1.0 - smallest_edge_parameter);
+      const int h = T.face_halfedges(f)[i1];                 // halfedge from corner i1 to corner i2
+      const double rel = dir - layout_halfedge_angle(c, i1); // in (-pi, 0) mod 2pi
       if(!(left > 0) || --m_budget < 0) {
         Trace_result r;
         r.end = edge_point_on_halfedge(h, t);
@@ -308,17 +360,22 @@ private:
       b[(j + 1) % 3] = 1.0 - t; // target of g = source of h
       double rel_g = standardize_angle(rel + pi, two_pi);
       rel_g = std::clamp(rel_g, min_crossing_angle, pi - min_crossing_angle);
-      dir = halfedge_angle_in_face(cg, j) + rel_g;
+      dir = layout_halfedge_angle(cg, j) + rel_g;
       f = fg;
       length = left;
       entry = Entry{Entry::FROM_EDGE, j};
     }
   }
 
+  static Vec2 combine(const std::array<Vec2, 3>& c, const std::array<double, 3>& w) {
+    return Vec2{w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x,
+                w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y};
+  }
+
   Trace_result
   reach_corner(int f, const std::array<Vec2, 3>& c, int corner, double dir, double left) const {
     const int h = T.face_halfedges(f)[corner]; // outgoing from the corner vertex
-    const double out = halfedge_angle_in_face(c, corner);
+    const double out = layout_halfedge_angle(c, corner);
     const double ca = T.corner_angle(h);
     double rel = standardize_angle(dir + pi - out, two_pi);
     if(rel > pi + 0.5 * ca)
@@ -331,6 +388,7 @@ private:
   }
 
   const Triangulation& T;
+  Layout m_layout;
   mutable std::vector<Surface_point>* m_path = nullptr;
   mutable int m_budget = 0;
   mutable bool m_capped = false;
