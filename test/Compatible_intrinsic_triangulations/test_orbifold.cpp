@@ -227,6 +227,39 @@ TEST_CASE("invalid inputs give errors", "[orbifold]") {
     CHECK(cit.is_valid(ab, ba, &std::cerr));
     CHECK(good.seconds >= good.orbifold.seconds);
   }
+  // the progress reports: one per CIT build, in order, the last one the result's
+  for(bool minimize : {false, true}) {
+    Cit cit(a, b);
+    CIT::Initialization_options io;
+    io.fix_anchors = true;
+    CIT::Orbifold_initialization_options po;
+    po.minimize_distortion = minimize;
+    std::vector<CIT::Landmark_initialization_progress> reports;
+    po.cit_build_progress = [&](const CIT::Landmark_initialization_progress& p) {
+      reports.push_back(p);
+    };
+    const auto r =
+        CIT::initialize_from_landmarks(cit, a, b, {0, 1, 2, 3}, {0, 1, 2, 3}, ab, ba, po, io);
+    INFO("minimize_distortion " << minimize << ": " << r.message);
+    REQUIRE(r.ok());
+    REQUIRE(reports.size() == r.cit_builds);
+    for(std::size_t i = 0; i < reports.size(); ++i) {
+      CHECK(reports[i].cit_builds == i + 1);
+      CHECK(reports[i].distortion_minimization == minimize);
+      CHECK(reports[i].cone_subset == 0);
+      CHECK(reports[i].reweighting_target_area_ratio == po.reweighting_target_area_ratio);
+      if(i > 0)
+        CHECK(reports[i].seconds >= reports[i - 1].seconds);
+      if(reports[i].cit_status == CIT::OK)
+        CHECK(reports[i].cit_energy > 0);
+      else
+        CHECK(reports[i].cit_energy == 0);
+    }
+    CHECK(reports.back().cit_status == CIT::OK);
+    CHECK(reports.back().seconds <= r.seconds);
+    if(reports.size() == 1) // the last build is the result's CIT
+      CHECK(reports.back().cit_energy == cit.energy());
+  }
 }
 
 TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {

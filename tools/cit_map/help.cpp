@@ -34,7 +34,9 @@ inputs (exactly one of the three forms):
   --mesh-b FILE       mesh B (same formats)
   --map-ab FILE       images of A's vertices on B: lines 'src dst w' (0-based vertex indices of
                       A and B, barycentric weight w); 1 line per vertex point, 2 per edge point,
-                      3 per face point
+                      3 per face point; as in the reference, a face point with a weight below
+                      0.005 is snapped onto the opposite edge when read (not the images computed
+                      from --landmarks-a/-b: they are used exactly as computed)
   --map-ba FILE       images of B's vertices on A, same format
   --landmarks-a FILE  instead of --map-ab/--map-ba (closed genus-0 meshes only): landmarks of A,
                       one 0-based vertex index per line, or SHREC .vts lines 'index x y z' (the
@@ -224,9 +226,12 @@ output files (in DIR):
   holds the overall status and both reports under "runs".
 
 stdout: one summary line per CIT (unless --quiet); with --verbose, the details above.
-stderr: errors, naming the file and the line or the element at fault; unless --quiet, one
-  progress line per optimizer step ('step K  energy E  step size S  mode second|first  elapsed
-  T s  ~R s left', the estimate only with --steps N), updated in place on a terminal.
+stderr: errors, naming the file and the line or the element at fault; unless --quiet, with
+  landmarks one line per CIT build of the initial map's search ('initial map: CIT build K (cone
+  subset C, Tutte images|a low-distortion stage): built, energy E|not built, N incompatible
+  edges  elapsed T s'), and one progress line per optimizer step ('step K  energy E  step size
+  S  mode second|first  elapsed T s  ~R s left', the estimate only with --steps N), updated in
+  place on a terminal.
 
 exit status:
   0   a valid CIT was built

@@ -163,17 +163,23 @@ inline std::string mesh_error(const Pair_run& run, const Cit& cit) {
   return std::string();
 }
 
-// Reads the vertex images of run.map_ab and run.map_ba and checks that they are mutual.
+// Reads the vertex images of run.map_ab and run.map_ba and checks that they are mutual. Images
+// given as files are snapped at load time as the reference does (a face point with a weight
+// below 0.005 moves onto the edge); the images computed from landmarks, written with 17 digits
+// and read back, are kept exactly as computed.
 inline std::string read_images(Pair_run& run) {
   Mesh& a = run.a;
   Mesh& b = run.b;
   run.a_to_b = a.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_image").first;
   run.b_to_a = b.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_image").first;
-  run.read_ab = CIT::IO::read_vertex_images(run.map_ab, a, b, run.a_to_b);
+  CIT::IO::Vertex_image_options reading;
+  if(!run.in.landmarks_a.empty())
+    reading.snap_threshold = 0;
+  run.read_ab = CIT::IO::read_vertex_images(run.map_ab, a, b, run.a_to_b, reading);
   if(!run.read_ab.ok())
     return run.read_ab.message;
   run.input()["map_ab"] = images_to_json(run.map_ab, run.read_ab);
-  run.read_ba = CIT::IO::read_vertex_images(run.map_ba, b, a, run.b_to_a);
+  run.read_ba = CIT::IO::read_vertex_images(run.map_ba, b, a, run.b_to_a, reading);
   if(!run.read_ba.ok())
     return run.read_ba.message;
   run.input()["map_ba"] = images_to_json(run.map_ba, run.read_ba);

@@ -14,6 +14,7 @@
 #include <CGAL/Compatible_intrinsic_triangulations/initialize_from_landmarks.h>
 #include <CGAL/Compatible_intrinsic_triangulations/orbifold_initialization.h>
 
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -174,6 +175,21 @@ inline std::string initialize_images_from_landmarks(Pair_run& run) {
   CIT::Orbifold_initialization_options oo;
   oo.cones = run.opt.cones;
   oo.minimize_distortion = run.opt.low_distortion_initial_map;
+  if(!run.opt.quiet) // one line per CIT build of the search on stderr: it can take minutes
+    oo.cit_build_progress = [&run](const CIT::Landmark_initialization_progress& p) {
+      std::ostringstream line;
+      line << run.prefix << "initial map: CIT build " << p.cit_builds << " (cone subset "
+           << p.cone_subset + 1 << ", "
+           << (p.distortion_minimization ? "a low-distortion stage" : "Tutte images") << "): ";
+      if(p.cit_status == CIT::OK)
+        line << "built, energy " << std::setprecision(6) << p.cit_energy;
+      else if(p.incompatible_edges > 0)
+        line << "not built, " << p.incompatible_edges << " incompatible edges";
+      else
+        line << "not built (" << CIT::get_error_message(p.cit_status) << ")";
+      line << "  elapsed " << std::fixed << std::setprecision(1) << p.seconds << " s\n";
+      std::cerr << line.str() << std::flush;
+    };
   Image_map init_ab = a.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
   Image_map init_ba = b.add_property_map<Mesh::Vertex_index, Face_location>("v:orb").first;
   // the images and a probe CIT: if no CIT can be built from the images, they are computed

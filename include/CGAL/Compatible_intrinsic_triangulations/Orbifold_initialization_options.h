@@ -13,12 +13,40 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
 namespace CGAL {
 namespace Compatible_intrinsic_triangulations {
+
+/// \ingroup PkgCITRef
+/// what `initialize_from_landmarks()` reports after each CIT build, through
+/// `Orbifold_initialization_options::cit_build_progress`: a search over cone subsets,
+/// conductivity targets and distortion stages can take minutes, and builds a CIT at every step.
+struct Landmark_initialization_progress
+{
+  /// the CIT builds so far, this one included
+  std::size_t cit_builds = 0;
+  /// the cone subset of the images built from (0: the first; the others are tried only with
+  /// automatic cones)
+  std::size_t cone_subset = 0;
+  /// the conductivity updates' target of the images built from
+  double reweighting_target_area_ratio = 0;
+  /// whether the images built from are a stage of the distortion minimization (otherwise Tutte
+  /// images)
+  bool distortion_minimization = false;
+  /// the outcome of this build
+  Error_code cit_status = ERROR_NOT_COMPATIBLE;
+  /// the energy of the CIT if it built, otherwise 0
+  double cit_energy = 0;
+  /// the incompatible edges left if it did not build with `ERROR_INCOMPATIBLE_CONNECTIVITY`,
+  /// otherwise 0
+  std::size_t incompatible_edges = 0;
+  /// the seconds since `initialize_from_landmarks()` began
+  double seconds = 0;
+};
 
 /// \ingroup PkgCITRef
 /// holds the options of `compute_orbifold_initial_images()`.
@@ -94,6 +122,10 @@ struct Orbifold_initialization_options
   /// largest number of Newton iterations of the distortion minimization before the landmarks
   /// are pulled together (each penalty stage then has at most a fifth of it)
   std::size_t max_distortion_iterations = 300;
+  /// called by `initialize_from_landmarks()` after each CIT build, in the calling thread (for
+  /// example to print a progress line); not called by `compute_orbifold_initial_images()`.
+  /// Empty by default.
+  std::function<void(const Landmark_initialization_progress&)> cit_build_progress;
 };
 
 /// \ingroup PkgCITRef

@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace CGAL {
@@ -130,13 +131,26 @@ initialize_from_landmarks(Cit& cit,
   // the CIT is built from every set of images written (each stage of the distortion
   // minimization, or the Tutte images), assessed by assess_cit_build()
   bool built = false;
+  Landmark_initialization_progress progress; // the images being built from
   auto build = [&]() {
     ++result.cit_builds;
     result.cit_status = cit.initialize(a_to_b, b_to_a, init);
     built = result.cit_status == OK;
+    if(options.cit_build_progress) {
+      progress.cit_builds = result.cit_builds;
+      progress.cit_status = result.cit_status;
+      progress.cit_energy = built ? cit.energy() : 0.;
+      progress.incompatible_edges = result.cit_status == ERROR_INCOMPATIBLE_CONNECTIVITY
+                                        ? std::size_t(cit.number_of_incompatible_edges())
+                                        : 0;
+      progress.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      options.cit_build_progress(progress);
+    }
     return assess_cit_build(cit, result.cit_status);
   };
   auto images = [&](const Orbifold_initialization_options& o) {
+    progress.reweighting_target_area_ratio = o.reweighting_target_area_ratio;
+    progress.distortion_minimization = o.minimize_distortion;
     return internal::compute_orbifold_initial_images_impl(
         a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, vpm_a, vpm_b,
         cit.triangulation(0).geom_traits(), cit.triangulation(1).geom_traits(),
@@ -175,6 +189,7 @@ initialize_from_landmarks(Cit& cit,
         Orbifold_initialization_options o = options;
         o.cones = subsets[k];
         o.reweighting_target_area_ratio = targets[j];
+        progress.cone_subset = k;
         const Orbifold_initialization_result next = images(o);
         if(j > 0)
           ++result.reweighting_fallbacks;
@@ -198,6 +213,15 @@ initialize_from_landmarks(Cit& cit,
     Orbifold_initialization_options o = options;
     o.minimize_distortion = false;
     const std::size_t builds = result.cit_builds, retries = result.cone_retries;
+    if(options.cit_build_progress) { // the builds and the time go on from this search's
+      const double before = std::chrono::duration<double>(Clock::now() - t0).count();
+      o.cit_build_progress = [&options, builds, before](const Landmark_initialization_progress& p) {
+        Landmark_initialization_progress q = p;
+        q.cit_builds += builds;
+        q.seconds += before;
+        options.cit_build_progress(q);
+      };
+    }
     const Orbifold_initialization_result minimized = result.orbifold;
     result = initialize_from_landmarks(cit, a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, init,
                                        np_a, np_b);
