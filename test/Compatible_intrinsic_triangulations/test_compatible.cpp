@@ -485,31 +485,36 @@ TEST_CASE("FlipFlatPolygon on flattened polygons with straight corners", "[compa
     REQUIRE(c.count_incompatible_edges() == 3);
     return true;
   };
-  int tested = 0, repeated = 0;
-  std::vector<std::vector<int>> fans; // the edges made by each case of the first run
-  for(int run = 0; run < 2; ++run) {
+  // calls body(s, t, cit, flipped) on a copy of the base CIT for every rectangle that B's flips
+  // could make
+  const auto for_each_rectangle = [&](auto&& body) {
     for(std::size_t s = 0; s + 2 <= k[1]; ++s)
       for(std::size_t t = 0; t + 1 <= k[2]; ++t) {
         Cit cit = base;
         std::array<int, 3> flipped;
-        if(!make_rectangle(s, t, cit, flipped))
-          continue;
-        auto& c = cit.core();
-        REQUIRE(c.flip_flat_polygons() > 0);
-        REQUIRE(c.count_incompatible_edges() == 0);
-        for(int side = 0; side < 2; ++side)
-          REQUIRE(c.tri[side].is_valid());
-        std::vector<int> made;
-        for(int e : flipped)
-          for(int side = 0; side < 2; ++side)
-            made.push_back(c.T(side).target(2 * e) * 100000 + c.T(side).source(2 * e));
-        if(run == 0)
-          fans.push_back(made);
-        else
-          CHECK(made == fans.at(std::size_t(repeated++)));
-        ++tested;
+        if(make_rectangle(s, t, cit, flipped))
+          body(s, t, cit, flipped);
       }
-  }
+  };
+  int tested = 0, repeated = 0;
+  std::vector<std::vector<int>> fans; // the edges made by each case of the first run
+  for(int run = 0; run < 2; ++run)
+    for_each_rectangle([&](std::size_t, std::size_t, Cit& cit, const std::array<int, 3>& flipped) {
+      auto& c = cit.core();
+      REQUIRE(c.flip_flat_polygons() > 0);
+      REQUIRE(c.count_incompatible_edges() == 0);
+      for(int side = 0; side < 2; ++side)
+        REQUIRE(c.tri[side].is_valid());
+      std::vector<int> made;
+      for(int e : flipped)
+        for(int side = 0; side < 2; ++side)
+          made.push_back(c.T(side).target(2 * e) * 100000 + c.T(side).source(2 * e));
+      if(run == 0)
+        fans.push_back(made);
+      else
+        CHECK(made == fans.at(std::size_t(repeated++)));
+      ++tested;
+    });
   REQUIRE(tested >= 12); // at least 6 rectangles, twice
   CHECK(repeated * 2 == tested);
 
@@ -532,29 +537,24 @@ TEST_CASE("FlipFlatPolygon on flattened polygons with straight corners", "[compa
   };
   int rolled_back = 0, fanned = 0;
   for(double margin : {0.2, 0.3, 0.35, 0.4, 0.45})
-    for(std::size_t s = 0; s + 2 <= k[1]; ++s)
-      for(std::size_t t = 0; t + 1 <= k[2]; ++t) {
-        Cit cit = base;
-        std::array<int, 3> flipped;
-        if(!make_rectangle(s, t, cit, flipped))
-          continue;
-        auto& c = cit.core();
-        c.flip_eps = margin;
-        const auto before = connectivity(cit);
-        const long flips_before = c.flip_counter;
-        c.flip_flat_polygons();
-        for(int side = 0; side < 2; ++side)
-          REQUIRE(c.tri[side].is_valid());
-        if(c.count_incompatible_edges() == 0) {
-          ++fanned;
-          continue;
-        }
-        INFO("margin " << margin << ", rectangle (" << s << ", " << t << ")");
-        REQUIRE(c.count_incompatible_edges() == 3);
-        REQUIRE(connectivity(cit) == before);
-        if(c.flip_counter > flips_before) // flips were made on a side, then undone
-          ++rolled_back;
+    for_each_rectangle([&](std::size_t s, std::size_t t, Cit& cit, const std::array<int, 3>&) {
+      auto& c = cit.core();
+      c.flip_eps = margin;
+      const auto before = connectivity(cit);
+      const long flips_before = c.flip_counter;
+      c.flip_flat_polygons();
+      for(int side = 0; side < 2; ++side)
+        REQUIRE(c.tri[side].is_valid());
+      if(c.count_incompatible_edges() == 0) {
+        ++fanned;
+        return;
       }
+      INFO("margin " << margin << ", rectangle (" << s << ", " << t << ")");
+      REQUIRE(c.count_incompatible_edges() == 3);
+      REQUIRE(connectivity(cit) == before);
+      if(c.flip_counter > flips_before) // flips were made on a side, then undone
+        ++rolled_back;
+    });
   WARN("FlipFlatPolygon with flip margins 0.2 to 0.45: " << fanned << " rectangles fanned, "
                                                          << rolled_back << " rolled back");
   CHECK(rolled_back > 0);

@@ -236,13 +236,16 @@ private:
       delta[2] = d.y / c[2].y;
       delta[1] = (d.x - delta[2] * c[2].x) / c[1].x;
       delta[0] = -delta[1] - delta[2];
-      if(!(std::isfinite(delta[0]) && std::isfinite(delta[1]) && std::isfinite(delta[2]))) {
-        Trace_result r; // degenerate face: stop where we are
+      // a face whose layout is not a triangle: the trace stops where it is
+      const auto stop_here = [&]() {
+        Trace_result r;
         r.end = Surface_point::face(f, b[0], b[1], b[2]);
         r.arrival_angle = dir;
         r.truncated = true;
         return r;
-      }
+      };
+      if(!(std::isfinite(delta[0]) && std::isfinite(delta[1]) && std::isfinite(delta[2])))
+        return stop_here();                             // degenerate face
       std::array<bool, 3> hittable{{true, true, true}}; // edge opposite corner i
       if(entry.kind == Entry::FROM_VERTEX) {
         const int k = entry.index;
@@ -316,13 +319,8 @@ private:
           corner = shared;
         else
           hit = (side == CGAL::LEFT_TURN) == x_ends_at_shared ? x : y;
-      } else { // beyond the three edges: the layout is not a triangle
-        Trace_result r;
-        r.end = Surface_point::face(f, b[0], b[1], b[2]);
-        r.arrival_angle = dir;
-        r.truncated = true;
-        return r;
-      }
+      } else // beyond the three edges
+        return stop_here();
       if(corner >= 0) {
         // the segment runs exactly through a corner
         const Vec2 PQ = Q - P;
