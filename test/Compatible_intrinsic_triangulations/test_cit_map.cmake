@@ -208,6 +208,24 @@ elseif(CASE STREQUAL "demo")
     message(FATAL_ERROR "--quiet printed on stdout: ${out}")
   endif()
   expect_status("${p}/report.json" ok)
+  # the reference's load-time snapping moves the demo's face points with a weight below 0.005
+  # onto edges; --snap-threshold 0 reads the same files exactly
+  run(0 --mesh-a "${p}/A.off" --mesh-b "${p}/B.off" --map-ab "${p}/AtoB.txt"
+      --map-ba "${p}/BtoA.txt" --out "${dir}/exact" --steps 0 --snap-threshold 0 --quiet)
+  expect_status("${dir}/exact/report.json" ok)
+  if(NOT CMAKE_VERSION VERSION_LESS 3.19)
+    json_get(snapped_default "${p}/report.json" input map_ab snapped_points)
+    json_get(snapped_exact "${dir}/exact/report.json" input map_ab snapped_points)
+    json_get(edge_exact "${dir}/exact/report.json" input map_ab edge_points)
+    if(NOT snapped_default GREATER 0 OR NOT snapped_exact EQUAL 0 OR NOT edge_exact EQUAL 0)
+      message(FATAL_ERROR "snapped points: ${snapped_default} by default, ${snapped_exact} "
+                          "(and ${edge_exact} edge points) with --snap-threshold 0")
+    endif()
+  endif()
+  foreach(bad -1 0.6 x)
+    run(2 --demo genus0 --snap-threshold "${bad}" --out "${dir}/bad_snap")
+    expect_match("${err}" "--snap-threshold expects a number from 0 to 0.5" "stderr")
+  endforeach()
 
 elseif(CASE STREQUAL "demo_genus")
   # a genus-3 demo pair (demo_pair_of_genus.h) with its 4 anchors kept through 3 steps
@@ -487,6 +505,9 @@ elseif(CASE STREQUAL "bad_landmarks")
   expect_match("${err}" "needs 4 cones" "stderr")
   run(2 ${common} --landmarks-a "${shrec}/381.vts" --map-ab "${dir}/four.txt" --out "${dir}/o5")
   expect_match("${err}" "exclusive" "stderr")
+  run(2 ${common} --landmarks-a "${shrec}/381.vts" --landmarks-b "${shrec}/382.vts"
+      --snap-threshold 0 --out "${dir}/o6")
+  expect_match("${err}" "images computed from landmarks are read exactly" "stderr")
 
 elseif(CASE STREQUAL "overlay")
   # the OBJ pair (same vertices and polygons), the edge images, overlay in report.json

@@ -262,6 +262,103 @@ TEST_CASE("invalid inputs give errors", "[orbifold]") {
   }
 }
 
+TEST_CASE("landmarks that cannot all be matched are left unmatched", "[orbifold][distortion]") {
+  // two equal spheres and a correspondence that exchanges two distant landmarks: a bijection
+  // that matches both must twist the whole sphere around the cones
+  Mesh a, b;
+  CIT::make_icosphere(a, 2);
+  CIT::make_icosphere(b, 2);
+  const std::size_t v = 4;
+  std::size_t w = 0;
+  double farthest = 0;
+  for(auto u : vertices(a)) {
+    const double d = CGAL::squared_distance(a.point(u), a.point(Mesh::Vertex_index(4)));
+    if(std::size_t(u) > 3 && d > farthest) {
+      farthest = d;
+      w = std::size_t(u);
+    }
+  }
+  const std::vector<std::size_t> la = {0, 1, 2, 3, v, w}, lb = {0, 1, 2, 3, w, v};
+  Image_map ab = a.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  Image_map ba = b.add_property_map<Mesh::Vertex_index, Face_location>("v:img").first;
+  auto at_partner = [&](std::size_t k) { // the weight of landmark k's image at its partner
+    const Face_location l = ab[Mesh::Vertex_index(std::uint32_t(la[k]))];
+    const auto h = halfedge(l.first, b);
+    const Mesh::Vertex_index corner[3] = {source(h, b), target(h, b), target(next(h, b), b)};
+    for(int c = 0; c < 3; ++c)
+      if(std::size_t(corner[c]) == lb[k])
+        return l.second[std::size_t(c)];
+    return 0.;
+  };
+  CIT::Initialization_options io;
+  io.fix_anchors = true;
+  for(std::size_t rounds : {3, 0}) {
+    CIT::Orbifold_initialization_options o;
+    o.cones = {0, 1, 2, 3};
+    o.minimize_distortion = true;
+    o.landmark_unmatching_rounds = rounds;
+    std::vector<CIT::Landmark_initialization_progress> reports;
+    o.cit_build_progress = [&](const CIT::Landmark_initialization_progress& p) {
+      reports.push_back(p);
+    };
+    Cit cit(a, b);
+    const auto r = CIT::initialize_from_landmarks(cit, a, b, la, lb, ab, ba, o, io);
+    INFO("unmatching rounds " << rounds << ": " << r.message);
+    REQUIRE(r.ok());
+    CHECK(!r.distortion_minimization_abandoned);
+    CHECK(cit.is_valid(ab, ba, &std::cerr));
+    // the reports: first the stages with every landmark matched, none built, then those of the
+    // next attempt, the last one built
+    REQUIRE(reports.size() == r.cit_builds);
+    REQUIRE(reports.size() >= 2);
+    std::size_t all_matched = 0;
+    while(all_matched < reports.size() && reports[all_matched].landmarks_matched &&
+          reports[all_matched].unmatched_landmarks == 0)
+      ++all_matched;
+    CHECK(all_matched >= 1);
+    for(std::size_t i = 0; i < reports.size(); ++i) {
+      CHECK(reports[i].distortion_minimization);
+      if(i < all_matched)
+        CHECK(reports[i].cit_status != CIT::OK);
+    }
+    CHECK(reports.back().cit_status == CIT::OK);
+    for(std::size_t k = 0; k < 4; ++k) // the cones are anchors
+      CHECK(at_partner(k) == 1.0);
+    if(rounds > 0) {
+      // the exchanged landmarks were anchors of the incompatible patches: they, and only they,
+      // are left unmatched, and the others stay matched exactly
+      CHECK(!r.landmark_matching_abandoned);
+      CHECK(r.unmatching_rounds >= 1);
+      REQUIRE(!r.unmatched_landmarks.empty());
+      for(std::size_t k : r.unmatched_landmarks)
+        CHECK((k == 4 || k == 5));
+      CHECK(r.orbifold.matched_landmarks == 6 - r.unmatched_landmarks.size());
+      for(std::size_t k = 4; k < 6; ++k)
+        if(std::find(r.unmatched_landmarks.begin(), r.unmatched_landmarks.end(), k) ==
+           r.unmatched_landmarks.end())
+          CHECK(at_partner(k) == 1.0);
+      CHECK(reports.back().landmarks_matched);
+      CHECK(reports.back().unmatched_landmarks == r.unmatched_landmarks.size());
+    } else {
+      // without the rounds: the cones only are matched
+      CHECK(r.landmark_matching_abandoned);
+      CHECK(r.unmatching_rounds == 0);
+      CHECK(r.unmatched_landmarks.empty());
+      CHECK(r.orbifold.matched_landmarks == 4);
+      for(std::size_t i = all_matched; i < reports.size(); ++i)
+        CHECK(!reports[i].landmarks_matched);
+    }
+  }
+  // an unmatched landmark that is not in the lists is refused
+  CIT::Orbifold_initialization_options bad;
+  bad.minimize_distortion = true;
+  bad.cones = {0, 1, 2, 3};
+  bad.unmatched_landmarks = {6};
+  const auto r = CIT::compute_orbifold_initial_images(a, b, la, lb, ab, ba, bad);
+  CHECK(r.error == CIT::ERROR_INVALID_LANDMARKS);
+  CHECK(r.message.find("unmatched landmark 6 is out of range") != std::string::npos);
+}
+
 TEST_CASE("SHREC pairs: consistent images and CIT", "[orbifold][shrec]") {
   const std::pair<int, int> pairs[] = {{381, 382}, {383, 384}, {381, 385}};
   std::vector<std::size_t> cones; // chosen automatically on the first pair

@@ -38,6 +38,9 @@ inputs (exactly one of the three forms):
                       0.005 is snapped onto the opposite edge when read (not the images computed
                       from --landmarks-a/-b: they are used exactly as computed)
   --map-ba FILE       images of B's vertices on A, same format
+  --snap-threshold T  the snapping threshold of the image files (--map-ab/--map-ba, --data-dir,
+                      --demo) instead of 0.005 (from 0 to 0.5; 0: the images are used exactly as
+                      written, for example the optimized images of an earlier run)
   --landmarks-a FILE  instead of --map-ab/--map-ba (closed genus-0 meshes only): landmarks of A,
                       one 0-based vertex index per line, or SHREC .vts lines 'index x y z' (the
                       coordinates must match the vertex); the detected layout is printed. The
@@ -58,7 +61,9 @@ inputs (exactly one of the three forms):
                       conformal; the CIT is built from each stage until one builds without
                       the patch repair, and the stage of lowest CIT energy is kept: all
                       landmarks become anchors; slower, and the initial map is far more even;
-                      if no stage of any cone subset builds, the tutte images are used)
+                      if no stage of any cone subset builds, the search runs again with
+                      the cones matched only (the other landmarks are then not anchors),
+                      and if that fails too, the tutte images are used)
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
                       plus DIR/AtoB.txt and DIR/BtoA.txt

@@ -174,7 +174,9 @@ inline std::string read_images(Pair_run& run) {
   run.b_to_a = b.add_property_map<Mesh::Vertex_index, Face_location>("v:cit_image").first;
   CIT::IO::Vertex_image_options reading;
   if(!run.in.landmarks_a.empty())
-    reading.snap_threshold = 0;
+    reading.snap_threshold = 0; // computed here, written with 17 digits: read exactly
+  else if(run.opt.snap_threshold >= 0)
+    reading.snap_threshold = run.opt.snap_threshold;
   run.read_ab = CIT::IO::read_vertex_images(run.map_ab, a, b, run.a_to_b, reading);
   if(!run.read_ab.ok())
     return run.read_ab.message;

@@ -51,6 +51,12 @@ inline Json initialization_to_json(const CIT::Landmark_initialization_result& lr
   ij["reweighting_fallbacks"] = lr.reweighting_fallbacks; // images with fewer updates
   ij["reweighting_target_area_ratio"] = lr.reweighting_target_area_ratio; // of the images used
   ij["cit_builds"] = lr.cit_builds; // probe builds, until one succeeded
+  // low-distortion: the first cone subset again with the landmarks of incompatible patches
+  // left unmatched (rounds, and the landmarks, positions in the lists, of the images used)
+  ij["unmatching_rounds"] = lr.unmatching_rounds;
+  ij["unmatched_landmarks"] = lr.unmatched_landmarks;
+  // low-distortion: no stage with the landmarks matched built; the cones only were matched
+  ij["landmark_matching_abandoned"] = lr.landmark_matching_abandoned;
   // low-distortion: no stage built, the Tutte images were used
   ij["distortion_minimization_abandoned"] = lr.distortion_minimization_abandoned;
   ij["total_seconds"] = lr.seconds; // all image computations and probe builds
@@ -108,6 +114,23 @@ inline void print_initialization_fallbacks(const std::string& prefix,
               << (lr.ok() ? std::string("built") : std::string("none built")) << ", "
               << fixed(lr.seconds, 2) << " s in all\n";
   } else if(low_distortion) {
+    if(lr.landmark_matching_abandoned)
+      std::cout << prefix
+                << "low-distortion initial map: no stage of any cone subset built a CIT with "
+                   "every landmark matched (nor with the landmarks of its incompatible patches "
+                   "unmatched, "
+                << lr.unmatching_rounds
+                << " round(s)); the minimization was run again with the cones matched only "
+                   "(the other landmarks are not anchors)\n";
+    else if(!lr.unmatched_landmarks.empty()) {
+      std::cout << prefix
+                << "low-distortion initial map: no stage of any cone subset built a CIT with "
+                   "every landmark matched; built with the landmarks of its incompatible "
+                   "patches unmatched (positions";
+      for(std::size_t i : lr.unmatched_landmarks)
+        std::cout << ' ' << i;
+      std::cout << ", " << lr.unmatching_rounds << " round(s))\n";
+    }
     std::ostringstream w;
     w << r.distortion_area_weight;
     std::cout << prefix << "low-distortion initial map: " << r.matched_landmarks
@@ -180,7 +203,13 @@ inline std::string initialize_images_from_landmarks(Pair_run& run) {
       std::ostringstream line;
       line << run.prefix << "initial map: CIT build " << p.cit_builds << " (cone subset "
            << p.cone_subset + 1 << ", "
-           << (p.distortion_minimization ? "a low-distortion stage" : "Tutte images") << "): ";
+           << (!p.distortion_minimization ? "Tutte images"
+               : !p.landmarks_matched     ? "a low-distortion stage, cones matched only"
+               : p.unmatched_landmarks > 0
+                   ? "a low-distortion stage, " + std::to_string(p.unmatched_landmarks) +
+                         " landmark(s) unmatched"
+                   : std::string("a low-distortion stage"))
+           << "): ";
       if(p.cit_status == CIT::OK)
         line << "built, energy " << std::setprecision(6) << p.cit_energy;
       else if(p.incompatible_edges > 0)

@@ -101,6 +101,15 @@ bool parse_input_option(Argument_reader& r, Options& o, bool& files_given, std::
     if(error.empty())
       error = set_mode(o, Options::FILES);
     files_given = true;
+  } else if(arg == "--snap-threshold") {
+    std::string v;
+    error = r.value(v);
+    if(error.empty()) {
+      char* end = nullptr;
+      o.snap_threshold = std::strtod(v.c_str(), &end);
+      if(v.empty() || *end != '\0' || !(o.snap_threshold >= 0 && o.snap_threshold <= 0.5))
+        error = "--snap-threshold expects a number from 0 to 0.5, got '" + v + "'";
+    }
   } else if(arg == "--landmarks-a" || arg == "--landmarks-b") {
     error = r.value(arg == "--landmarks-a" ? o.landmarks_a : o.landmarks_b);
     if(error.empty())
@@ -255,6 +264,9 @@ std::string check_options(Options& o, bool files_given) {
     return "--cones needs --landmarks-a and --landmarks-b";
   if(landmarks && (!o.map_ab.empty() || !o.map_ba.empty()))
     return "--landmarks-a/--landmarks-b and --map-ab/--map-ba are exclusive";
+  if(o.snap_threshold >= 0 && landmarks)
+    return "--snap-threshold applies to image files (--map-ab/--map-ba, --data-dir or the "
+           "images of --demo); the images computed from landmarks are read exactly";
   if(files_given) {
     const std::string error = check_input_files(o, landmarks);
     if(!error.empty())

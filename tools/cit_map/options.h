@@ -19,6 +19,7 @@ struct Options
   enum Mode { NONE, FILES, DATA_DIR, DEMO };
   Mode mode = NONE;
   std::string mesh_a, mesh_b, map_ab, map_ba;
+  double snap_threshold = -1;              // --snap-threshold T; negative: the reference's 0.005
   std::string landmarks_a, landmarks_b;    // landmark input form (orbifold initialization)
   std::vector<std::size_t> cones;          // --cones: positions in the landmark lists
   bool low_distortion_initial_map = false; // --initial-map low-distortion

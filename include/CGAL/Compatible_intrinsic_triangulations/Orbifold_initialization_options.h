@@ -37,6 +37,12 @@ struct Landmark_initialization_progress
   /// whether the images built from are a stage of the distortion minimization (otherwise Tutte
   /// images)
   bool distortion_minimization = false;
+  /// with `distortion_minimization`: whether every landmark is matched (`match_landmarks`), or
+  /// the cones only
+  bool landmarks_matched = false;
+  /// with `landmarks_matched`: how many landmarks are left unmatched
+  /// (`Orbifold_initialization_options::unmatched_landmarks`)
+  std::size_t unmatched_landmarks = 0;
   /// the outcome of this build
   Error_code cit_status = ERROR_NOT_COMPATIBLE;
   /// the energy of the CIT if it built, otherwise 0
@@ -106,6 +112,16 @@ struct Orbifold_initialization_options
   /// with `minimize_distortion`: make every landmark map exactly onto its partner (not only the
   /// cones), so that all landmarks become vertex-to-vertex images (anchors of the CIT)
   bool match_landmarks = true;
+  /// with `match_landmarks`: positions in the landmark lists whose pairs are not pulled onto
+  /// each other (cones are always matched). `initialize_from_landmarks()` fills it when matching
+  /// a landmark prevents the CIT from building (see `landmark_unmatching_rounds`).
+  std::vector<std::size_t> unmatched_landmarks;
+  /// with `minimize_distortion` and `match_landmarks`, used by `initialize_from_landmarks()`: if
+  /// no stage of any cone subset builds a CIT, the landmarks that are anchors of the incompatible
+  /// patches left by the first cone subset's builds are left unmatched and its stages are
+  /// computed again, at most this many times (each time with the landmarks of the new patches
+  /// added), before the matching of every non-cone landmark is abandoned
+  std::size_t landmark_unmatching_rounds = 3;
   /// the energy of the distortion minimization. Empty: the symmetric Dirichlet energy. Otherwise
   /// a conformal energy, Hormann and Greiner's MIPS \f$\sigma_1/\sigma_2 + \sigma_2/\sigma_1\f$
   /// plus \f$w (\sigma_1\sigma_2 + 1/(\sigma_1\sigma_2))\f$ for the area distortion, minimized

@@ -14,6 +14,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <functional>
@@ -43,13 +44,53 @@ struct Landmark_initialization_result : Outcome
   std::size_t reweighting_fallbacks = 0;
   /// the `reweighting_target_area_ratio` of the images left in the image maps
   double reweighting_target_area_ratio = 0;
+  /// with `Orbifold_initialization_options::minimize_distortion` and `match_landmarks`: the
+  /// number of times the first cone subset's stages were computed again with the landmarks of
+  /// the incompatible patches left unmatched
+  /// (`Orbifold_initialization_options::landmark_unmatching_rounds`)
+  std::size_t unmatching_rounds = 0;
+  /// the positions in the landmark lists of the landmarks left unmatched in the images returned
+  /// by those rounds (empty if every landmark is matched, or if matching was abandoned)
+  std::vector<std::size_t> unmatched_landmarks;
+  /// with `Orbifold_initialization_options::minimize_distortion` and `match_landmarks`: no stage
+  /// of any cone subset gave a CIT with every landmark matched, and the minimization was run
+  /// again with the cones as the only matched landmarks (the other landmarks are then not
+  /// anchors; `orbifold.landmark_error_mean` says how far they are from their partners)
+  bool landmark_matching_abandoned = false;
   /// with `Orbifold_initialization_options::minimize_distortion`: no stage of any cone subset
-  /// gave a CIT, and the images were computed again without the minimization (the orbifold
-  /// Tutte images, with their own fallbacks)
+  /// gave a CIT (with the landmarks matched or not), and the images were computed again without
+  /// the minimization (the orbifold Tutte images, with their own fallbacks)
   bool distortion_minimization_abandoned = false;
   /// wall-clock time of the whole call, in seconds
   double seconds = 0;
 };
+
+namespace internal {
+
+// The input vertices of A that are anchors in the incompatible patches left by a failed build
+// of `cit` (on either side: the anchor of a pair of patches is inside the region of one side),
+// sorted.
+template <class Cit>
+std::vector<std::size_t> anchors_in_incompatible_patches(const Cit& cit) {
+  std::vector<std::size_t> out;
+  for(const auto& patch : cit.incompatible_patches())
+    for(int side = 0; side < 2; ++side) {
+      const auto& tri = cit.triangulation(side).core().intrinsic();
+      for(const auto f : side == 0 ? patch.faces_a : patch.faces_b) {
+        int h = tri.face_halfedge[std::size_t(f)];
+        for(int k = 0; k < 3; ++k, h = tri.next(h)) {
+          const int v = tri.target(h);
+          if(cit.vertex_kind(side, v) == Cit::ANCHOR)
+            out.push_back(std::size_t(cit.input_vertex_of(side, v).second));
+        }
+      }
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+} // namespace internal
 
 /// \ingroup PkgCITRef
 /// returns how `initialize_from_landmarks()` assesses a stage's images from the outcome `ec` of
@@ -81,8 +122,12 @@ Orbifold_stage_assessment assess_cit_build(const Cit& cit, Error_code ec) {
 /// then hold the images it was built from.
 ///
 /// With `Orbifold_initialization_options::minimize_distortion`, the CIT is built from the images
-/// of each stage of the minimization; if no stage of any cone subset gives a CIT, the whole
-/// search is run again without the minimization (`distortion_minimization_abandoned`). The first
+/// of each stage of the minimization. If no stage of any cone subset gives a CIT, the first cone
+/// subset is tried again with the landmarks that were anchors of the incompatible patches of its
+/// builds left unmatched (`Orbifold_initialization_options::landmark_unmatching_rounds`,
+/// `unmatched_landmarks`); if that fails too, the whole search is run again with the cones as
+/// the only matched landmarks (`landmark_matching_abandoned`), and then without the
+/// minimization (`distortion_minimization_abandoned`). The first
 /// stage from which it builds without the patch repair
 /// (`Initialization_options::patch_repair_rounds`) ends the minimization, and of the stages that
 /// built, the one whose CIT has the lowest energy is the result (its CIT is built again if it is
@@ -132,10 +177,24 @@ initialize_from_landmarks(Cit& cit,
   // minimization, or the Tutte images), assessed by assess_cit_build()
   bool built = false;
   Landmark_initialization_progress progress; // the images being built from
+  // the landmarks (positions in the lists) that are anchors of the incompatible patches of the
+  // failed builds of the first cone subset with every landmark matched
+  std::vector<std::size_t> implicated;
   auto build = [&]() {
     ++result.cit_builds;
     result.cit_status = cit.initialize(a_to_b, b_to_a, init);
     built = result.cit_status == OK;
+    if(result.cit_status == ERROR_INCOMPATIBLE_CONNECTIVITY && progress.landmarks_matched &&
+       progress.cone_subset == 0)
+    {
+      for(std::size_t v : internal::anchors_in_incompatible_patches(cit)) {
+        const auto it = std::find(landmarks_a.begin(), landmarks_a.end(), v);
+        if(it != landmarks_a.end())
+          implicated.push_back(std::size_t(it - landmarks_a.begin()));
+      }
+      std::sort(implicated.begin(), implicated.end());
+      implicated.erase(std::unique(implicated.begin(), implicated.end()), implicated.end());
+    }
     if(options.cit_build_progress) {
       progress.cit_builds = result.cit_builds;
       progress.cit_status = result.cit_status;
@@ -151,6 +210,8 @@ initialize_from_landmarks(Cit& cit,
   auto images = [&](const Orbifold_initialization_options& o) {
     progress.reweighting_target_area_ratio = o.reweighting_target_area_ratio;
     progress.distortion_minimization = o.minimize_distortion;
+    progress.landmarks_matched = o.minimize_distortion && o.match_landmarks;
+    progress.unmatched_landmarks = progress.landmarks_matched ? o.unmatched_landmarks.size() : 0;
     return internal::compute_orbifold_initial_images_impl(
         a, b, landmarks_a, landmarks_b, a_to_b, b_to_a, o, vpm_a, vpm_b,
         cit.triangulation(0).geom_traits(), cit.triangulation(1).geom_traits(),
@@ -207,12 +268,53 @@ initialize_from_landmarks(Cit& cit,
     if(k + 1 < subsets.size())
       ++result.cone_retries;
   }
+  if(options.minimize_distortion && options.match_landmarks) {
+    // no stage built. Matching a landmark is what most often prevents it: a landmark pulled
+    // onto its partner drags a small neighbourhood with it (the energies are nearly scale
+    // invariant), the map is crushed around the anchor, and the anchor ends up inside a
+    // different triangle on each side: a pair of small incompatible patches holding it. The
+    // first cone subset is tried again with those landmarks left unmatched.
+    std::vector<std::size_t> left = options.unmatched_landmarks;
+    for(std::size_t round = 0; round < options.landmark_unmatching_rounds; ++round) {
+      const std::size_t before = left.size();
+      for(std::size_t i : implicated)
+        if(std::find(first.cones.begin(), first.cones.end(), i) == first.cones.end())
+          left.push_back(i);
+      std::sort(left.begin(), left.end());
+      left.erase(std::unique(left.begin(), left.end()), left.end());
+      if(left.size() == before)
+        break; // no new landmark in the patches
+      Orbifold_initialization_options o = options;
+      o.cones = subsets[0];
+      o.unmatched_landmarks = left;
+      progress.cone_subset = 0;
+      const Orbifold_initialization_result next = images(o);
+      ++result.unmatching_rounds;
+      if(!next.ok())
+        break;
+      result.orbifold = next;
+      result.orbifold.cones_chosen_automatically = first.cones_chosen_automatically;
+      result.orbifold.cone_trials = first.cone_trials;
+      result.orbifold.cone_subsets_by_preference = first.cone_subsets_by_preference;
+      result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;
+      if(built) {
+        result.unmatched_landmarks = left;
+        return finish();
+      }
+    }
+  }
   if(options.minimize_distortion) {
-    // no stage built: the Tutte images (more uneven, but a CIT that the optimizer can start from
-    // is better than none)
+    // still none: the minimization with the cones as the only matched landmarks, then the
+    // Tutte images (more uneven, but a CIT that the optimizer can start from is better than
+    // none)
     Orbifold_initialization_options o = options;
-    o.minimize_distortion = false;
-    const std::size_t builds = result.cit_builds, retries = result.cone_retries;
+    const bool drop_matching = options.match_landmarks;
+    if(drop_matching)
+      o.match_landmarks = false;
+    else
+      o.minimize_distortion = false;
+    const std::size_t builds = result.cit_builds, retries = result.cone_retries,
+                      rounds = result.unmatching_rounds;
     if(options.cit_build_progress) { // the builds and the time go on from this search's
       const double before = std::chrono::duration<double>(Clock::now() - t0).count();
       o.cit_build_progress = [&options, builds, before](const Landmark_initialization_progress& p) {
@@ -227,9 +329,13 @@ initialize_from_landmarks(Cit& cit,
                                        np_a, np_b);
     if(!result.orbifold.ok()) // the maps keep the last minimized images
       result.orbifold = minimized;
-    result.distortion_minimization_abandoned = true;
+    if(drop_matching)
+      result.landmark_matching_abandoned = true;
+    else
+      result.distortion_minimization_abandoned = true;
     result.cit_builds += builds;
     result.cone_retries += retries;
+    result.unmatching_rounds += rounds;
   }
   return finish();
 }

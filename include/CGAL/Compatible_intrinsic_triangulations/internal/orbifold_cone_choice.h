@@ -60,6 +60,12 @@ inline bool check_landmarks(const Plain_mesh (&pm)[2],
                             " orbifold needs at least " +
                             std::to_string((std::max)(std::size_t(3), k)) + ")",
                         status, message);
+  for(std::size_t i : options.unmatched_landmarks)
+    if(i >= n)
+      return stage_failed(ERROR_INVALID_LANDMARKS,
+                          "unmatched landmark " + std::to_string(i) + " is out of range (" +
+                              std::to_string(n) + " landmarks)",
+                          status, message);
   for(int s = 0; s < 2; ++s) {
     const char* side = s == 0 ? "A" : "B";
     std::unordered_map<std::size_t, std::size_t> seen;

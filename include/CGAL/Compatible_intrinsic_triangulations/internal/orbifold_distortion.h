@@ -75,6 +75,9 @@ inline std::string minimize_distortion(const Plain_mesh (&pm)[2],
       const int va = variable_of[0][(*lm[0])[i]], vb = variable_of[1][(*lm[1])[i]];
       if(va < 0 || vb < 0)
         continue; // a cone
+      if(std::find(options.unmatched_landmarks.begin(), options.unmatched_landmarks.end(), i) !=
+         options.unmatched_landmarks.end())
+        continue; // left unmatched
       Landmark_link l;
       l.a = va;
       l.b = vb;
