@@ -275,6 +275,8 @@ initialize_from_landmarks(Cit& cit,
     // different triangle on each side: a pair of small incompatible patches holding it. The
     // first cone subset is tried again with those landmarks left unmatched.
     std::vector<std::size_t> left = options.unmatched_landmarks;
+    std::sort(left.begin(), left.end());
+    left.erase(std::unique(left.begin(), left.end()), left.end());
     for(std::size_t round = 0; round < options.landmark_unmatching_rounds; ++round) {
       const std::size_t before = left.size();
       for(std::size_t i : implicated)
