@@ -61,9 +61,11 @@ inputs (exactly one of the three forms):
                       conformal; the CIT is built from each stage until one builds without
                       the patch repair, and the stage of lowest CIT energy is kept: all
                       landmarks become anchors; slower, and the initial map is far more even;
-                      if no stage of any cone subset builds, the search runs again with
-                      the cones matched only (the other landmarks are then not anchors),
-                      and if that fails too, the tutte images are used)
+                      if no stage of a cone subset builds, its stages are computed again
+                      with the landmarks of the incompatible patches unmatched, up to 3
+                      times, before the next subset; if no subset builds, the search runs
+                      again with the cones matched only (the other landmarks are then not
+                      anchors), and if that fails too, the tutte images are used)
   --data-dir DIR      the reference's layout: DIR/A-orig-refined.obj and DIR/B-orig-refined.obj
                       if DIR/A-orig-refined.obj exists, else DIR/A-orig.obj and DIR/B-orig.obj;
                       plus DIR/AtoB.txt and DIR/BtoA.txt

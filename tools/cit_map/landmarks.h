@@ -51,7 +51,7 @@ inline Json initialization_to_json(const CIT::Landmark_initialization_result& lr
   ij["reweighting_fallbacks"] = lr.reweighting_fallbacks; // images with fewer updates
   ij["reweighting_target_area_ratio"] = lr.reweighting_target_area_ratio; // of the images used
   ij["cit_builds"] = lr.cit_builds; // probe builds, until one succeeded
-  // low-distortion: the first cone subset again with the landmarks of incompatible patches
+  // low-distortion: a cone subset again with the landmarks of its incompatible patches
   // left unmatched (rounds, and the landmarks, positions in the lists, of the images used)
   ij["unmatching_rounds"] = lr.unmatching_rounds;
   ij["unmatched_landmarks"] = lr.unmatched_landmarks;
@@ -124,9 +124,9 @@ inline void print_initialization_fallbacks(const std::string& prefix,
                    "(the other landmarks are not anchors)\n";
     else if(!lr.unmatched_landmarks.empty()) {
       std::cout << prefix
-                << "low-distortion initial map: no stage of any cone subset built a CIT with "
-                   "every landmark matched; built with the landmarks of its incompatible "
-                   "patches unmatched (positions";
+                << "low-distortion initial map: no stage of cone subset " << lr.cone_retries + 1
+                << " built a CIT with every landmark matched; built with the landmarks of its "
+                   "incompatible patches unmatched (positions";
       for(std::size_t i : lr.unmatched_landmarks)
         std::cout << ' ' << i;
       std::cout << ", " << lr.unmatching_rounds << " round(s))\n";

@@ -117,10 +117,11 @@ struct Orbifold_initialization_options
   /// a landmark prevents the CIT from building (see `landmark_unmatching_rounds`).
   std::vector<std::size_t> unmatched_landmarks;
   /// with `minimize_distortion` and `match_landmarks`, used by `initialize_from_landmarks()`: if
-  /// no stage of any cone subset builds a CIT, the landmarks that are anchors of the incompatible
-  /// patches left by the first cone subset's builds are left unmatched and its stages are
-  /// computed again, at most this many times (each time with the landmarks of the new patches
-  /// added), before the matching of every non-cone landmark is abandoned
+  /// no stage of a cone subset builds a CIT, the landmarks that are anchors of the incompatible
+  /// patches left by that subset's builds are left unmatched and its stages are computed again,
+  /// at most this many times (each time with the landmarks of the new patches added), before
+  /// the next subset is tried; if no subset builds, the matching of every non-cone landmark is
+  /// abandoned
   std::size_t landmark_unmatching_rounds = 3;
   /// the energy of the distortion minimization. Empty: the symmetric Dirichlet energy. Otherwise
   /// a conformal energy, Hormann and Greiner's MIPS \f$\sigma_1/\sigma_2 + \sigma_2/\sigma_1\f$

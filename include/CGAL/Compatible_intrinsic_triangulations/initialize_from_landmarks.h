@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -45,8 +46,8 @@ struct Landmark_initialization_result : Outcome
   /// the `reweighting_target_area_ratio` of the images left in the image maps
   double reweighting_target_area_ratio = 0;
   /// with `Orbifold_initialization_options::minimize_distortion` and `match_landmarks`: the
-  /// number of times the first cone subset's stages were computed again with the landmarks of
-  /// the incompatible patches left unmatched
+  /// number of times a cone subset's stages were computed again with the landmarks of the
+  /// incompatible patches left unmatched, over all subsets tried
   /// (`Orbifold_initialization_options::landmark_unmatching_rounds`)
   std::size_t unmatching_rounds = 0;
   /// the positions in the landmark lists of the landmarks left unmatched in the images returned
@@ -67,6 +68,13 @@ struct Landmark_initialization_result : Outcome
 
 namespace internal {
 
+// `v` sorted, without repeated values.
+inline std::vector<std::size_t> sorted_unique(std::vector<std::size_t> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
 // The input vertices of A that are anchors in the incompatible patches left by a failed build
 // of `cit` (on either side: the anchor of a pair of patches is inside the region of one side),
 // sorted.
@@ -85,9 +93,7 @@ std::vector<std::size_t> anchors_in_incompatible_patches(const Cit& cit) {
         }
       }
     }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return sorted_unique(std::move(out));
 }
 
 } // namespace internal
@@ -122,12 +128,13 @@ Orbifold_stage_assessment assess_cit_build(const Cit& cit, Error_code ec) {
 /// then hold the images it was built from.
 ///
 /// With `Orbifold_initialization_options::minimize_distortion`, the CIT is built from the images
-/// of each stage of the minimization. If no stage of any cone subset gives a CIT, the first cone
-/// subset is tried again with the landmarks that were anchors of the incompatible patches of its
-/// builds left unmatched (`Orbifold_initialization_options::landmark_unmatching_rounds`,
-/// `unmatched_landmarks`); if that fails too, the whole search is run again with the cones as
-/// the only matched landmarks (`landmark_matching_abandoned`), and then without the
-/// minimization (`distortion_minimization_abandoned`). The first
+/// of each stage of the minimization. If no stage of a cone subset gives a CIT, that subset is
+/// tried again, before the next one, with the landmarks that were anchors of the incompatible
+/// patches of its builds left unmatched
+/// (`Orbifold_initialization_options::landmark_unmatching_rounds`, `unmatched_landmarks`); if no
+/// subset builds either way, the whole search is run again with the cones as the only matched
+/// landmarks (`landmark_matching_abandoned`), and then without the minimization
+/// (`distortion_minimization_abandoned`). The first
 /// stage from which it builds without the patch repair
 /// (`Initialization_options::patch_repair_rounds`) ends the minimization, and of the stages that
 /// built, the one whose CIT has the lowest energy is the result (its CIT is built again if it is
@@ -178,22 +185,19 @@ initialize_from_landmarks(Cit& cit,
   bool built = false;
   Landmark_initialization_progress progress; // the images being built from
   // the landmarks (positions in the lists) that are anchors of the incompatible patches of the
-  // failed builds of the first cone subset with every landmark matched
+  // failed builds of the current cone subset with the landmarks matched
   std::vector<std::size_t> implicated;
   auto build = [&]() {
     ++result.cit_builds;
     result.cit_status = cit.initialize(a_to_b, b_to_a, init);
     built = result.cit_status == OK;
-    if(result.cit_status == ERROR_INCOMPATIBLE_CONNECTIVITY && progress.landmarks_matched &&
-       progress.cone_subset == 0)
-    {
+    if(result.cit_status == ERROR_INCOMPATIBLE_CONNECTIVITY && progress.landmarks_matched) {
       for(std::size_t v : internal::anchors_in_incompatible_patches(cit)) {
         const auto it = std::find(landmarks_a.begin(), landmarks_a.end(), v);
         if(it != landmarks_a.end())
           implicated.push_back(std::size_t(it - landmarks_a.begin()));
       }
-      std::sort(implicated.begin(), implicated.end());
-      implicated.erase(std::unique(implicated.begin(), implicated.end()), implicated.end());
+      implicated = internal::sorted_unique(std::move(implicated));
     }
     if(options.cit_build_progress) {
       progress.cit_builds = result.cit_builds;
@@ -231,6 +235,15 @@ initialize_from_landmarks(Cit& cit,
   if(!result.orbifold.ok() || built)
     return finish();
   const Orbifold_initialization_result first = result.orbifold;
+  // the result takes `next`, computed with reweighting target `target`, keeping the fields of
+  // the automatic cone choice (made by the first computation only)
+  auto keep = [&](const Orbifold_initialization_result& next, double target) {
+    result.orbifold = next;
+    result.orbifold.cones_chosen_automatically = first.cones_chosen_automatically;
+    result.orbifold.cone_trials = first.cone_trials;
+    result.orbifold.cone_subsets_by_preference = first.cone_subsets_by_preference;
+    result.reweighting_target_area_ratio = target;
+  };
   // the cone subsets to try: the first (given or chosen), then, for automatic cones, the others
   std::vector<std::vector<std::size_t>> subsets(1, first.cones);
   if(first.cones_chosen_automatically)
@@ -244,66 +257,60 @@ initialize_from_landmarks(Cit& cit,
   if(!options.minimize_distortion)
     for(double t : options.fallback_reweighting_target_area_ratios)
       targets.push_back(t);
+  const bool unmatching = options.minimize_distortion && options.match_landmarks;
+  const std::vector<std::size_t> given_unmatched =
+      internal::sorted_unique(options.unmatched_landmarks);
   for(std::size_t k = 0; k < subsets.size(); ++k) {
+    progress.cone_subset = k;
     for(std::size_t j = 0; j < targets.size(); ++j) {
       if(k > 0 || j > 0) {
         Orbifold_initialization_options o = options;
         o.cones = subsets[k];
         o.reweighting_target_area_ratio = targets[j];
-        progress.cone_subset = k;
         const Orbifold_initialization_result next = images(o);
         if(j > 0)
           ++result.reweighting_fallbacks;
         if(!next.ok())
           continue; // the maps are unchanged on failure: they keep the last images computed
-        result.orbifold = next;
-        result.orbifold.cones_chosen_automatically = first.cones_chosen_automatically;
-        result.orbifold.cone_trials = first.cone_trials;
-        result.orbifold.cone_subsets_by_preference = first.cone_subsets_by_preference;
-        result.reweighting_target_area_ratio = targets[j];
+        keep(next, targets[j]);
         if(built)
           return finish();
       }
     }
+    if(unmatching) {
+      // no stage of this subset built. Matching a landmark is what most often prevents it: a
+      // landmark pulled onto its partner drags a small neighbourhood with it (the energies are
+      // nearly scale invariant), the map is crushed around the anchor, and the anchor ends up
+      // inside a different triangle on each side: a pair of small incompatible patches holding
+      // it. The subset is tried again with those landmarks left unmatched, before the next
+      // subset: the subsets come in order of preference, and the later ones tend to fail with
+      // far larger patches, each of their builds taking minutes on pairs of 20k faces.
+      std::vector<std::size_t> left = given_unmatched;
+      for(std::size_t round = 0; round < options.landmark_unmatching_rounds; ++round) {
+        const std::size_t before = left.size();
+        for(std::size_t i : implicated)
+          if(std::find(subsets[k].begin(), subsets[k].end(), i) == subsets[k].end())
+            left.push_back(i);
+        left = internal::sorted_unique(std::move(left));
+        if(left.size() == before)
+          break; // no new landmark in the patches
+        Orbifold_initialization_options o = options;
+        o.cones = subsets[k];
+        o.unmatched_landmarks = left;
+        const Orbifold_initialization_result next = images(o);
+        ++result.unmatching_rounds;
+        if(!next.ok())
+          break;
+        keep(next, options.reweighting_target_area_ratio);
+        if(built) {
+          result.unmatched_landmarks = left;
+          return finish();
+        }
+      }
+      implicated.clear();
+    }
     if(k + 1 < subsets.size())
       ++result.cone_retries;
-  }
-  if(options.minimize_distortion && options.match_landmarks) {
-    // no stage built. Matching a landmark is what most often prevents it: a landmark pulled
-    // onto its partner drags a small neighbourhood with it (the energies are nearly scale
-    // invariant), the map is crushed around the anchor, and the anchor ends up inside a
-    // different triangle on each side: a pair of small incompatible patches holding it. The
-    // first cone subset is tried again with those landmarks left unmatched.
-    std::vector<std::size_t> left = options.unmatched_landmarks;
-    std::sort(left.begin(), left.end());
-    left.erase(std::unique(left.begin(), left.end()), left.end());
-    for(std::size_t round = 0; round < options.landmark_unmatching_rounds; ++round) {
-      const std::size_t before = left.size();
-      for(std::size_t i : implicated)
-        if(std::find(first.cones.begin(), first.cones.end(), i) == first.cones.end())
-          left.push_back(i);
-      std::sort(left.begin(), left.end());
-      left.erase(std::unique(left.begin(), left.end()), left.end());
-      if(left.size() == before)
-        break; // no new landmark in the patches
-      Orbifold_initialization_options o = options;
-      o.cones = subsets[0];
-      o.unmatched_landmarks = left;
-      progress.cone_subset = 0;
-      const Orbifold_initialization_result next = images(o);
-      ++result.unmatching_rounds;
-      if(!next.ok())
-        break;
-      result.orbifold = next;
-      result.orbifold.cones_chosen_automatically = first.cones_chosen_automatically;
-      result.orbifold.cone_trials = first.cone_trials;
-      result.orbifold.cone_subsets_by_preference = first.cone_subsets_by_preference;
-      result.reweighting_target_area_ratio = options.reweighting_target_area_ratio;
-      if(built) {
-        result.unmatched_landmarks = left;
-        return finish();
-      }
-    }
   }
   if(options.minimize_distortion) {
     // still none: the minimization with the cones as the only matched landmarks, then the
