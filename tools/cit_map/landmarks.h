@@ -123,8 +123,8 @@ inline void print_initialization_fallbacks(const std::string& prefix,
                 << " round(s)); the minimization was run again with the cones matched only "
                    "(the other landmarks are not anchors)\n";
     else if(!lr.unmatched_landmarks.empty()) {
-      std::cout << prefix
-                << "low-distortion initial map: no stage of cone subset " << lr.cone_retries + 1
+      std::cout << prefix << "low-distortion initial map: no stage of cone subset "
+                << lr.cone_retries + 1
                 << " built a CIT with every landmark matched; built with the landmarks of its "
                    "incompatible patches unmatched (positions";
       for(std::size_t i : lr.unmatched_landmarks)
