@@ -1089,6 +1089,7 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
     const CIT::Optimization_report r = run_optimizer(cit, s, p);
     REQUIRE(r.stop_reason == CIT::Optimization_report::CONVERGED);
     REQUIRE(r.steps == 2);
+    CHECK(!r.stalled); // both steps were taken, each lowering the energy by too little
     REQUIRE(r.energy_flips_from_step == -1);
     REQUIRE(cit.statistics().energy_flips == 0);
   }
@@ -1118,6 +1119,26 @@ TEST_CASE("at convergence the optimizer goes on with energy flips", "[optimizati
       REQUIRE(r_second.rows[k].energy == r_whole.rows[k].energy);
     CHECK(second.initialization_options().energy_flip_margin == s.final_energy_flip_margin);
   }
+}
+
+TEST_CASE("a run in which neither mode finds a step is reported as stalled", "[optimization]") {
+  // a sufficient-decrease factor no trial can meet: the line searches of both modes find no
+  // step, and the run converges without a step, stalled
+  Pair p;
+  make_generated_pair(p, 600);
+  CIT::Optimization_settings s;
+  s.armijo = 1e12;
+  s.max_line_search_trials = 4;
+  s.final_energy_flip_margin = -1;
+  Cit cit(p.a, p.b);
+  REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+  const double E0 = cit.energy();
+  const CIT::Optimization_report r = run_optimizer(cit, s, p);
+  INFO(r.message);
+  REQUIRE(r.stop_reason == CIT::Optimization_report::CONVERGED);
+  CHECK(r.steps == 0);
+  CHECK(r.stalled);
+  CHECK(cit.energy() == E0);
 }
 
 TEST_CASE("two tessellations of a sphere: the energy goes toward 4", "[optimization]") {

@@ -159,6 +159,8 @@ output files (in DIR):
                                            is written; equal to energy.initial with --steps 0
                         optimization       steps (accepted), converged, status ("converged" |
                                            "max_steps" | "cancelled" | "not_compatible"),
+                                           stalled (converged because neither mode found any
+                                           step, rather than by the energy threshold),
                                            mode_switches, cit_builds (line-search trials),
                                            cit_builds_failed (trials without a CIT),
                                            history_resets, transport_failures (frame transports

@@ -132,9 +132,15 @@ struct Optimization_report : Outcome
     CANCELLED         ///< the callback returned `false`
   };
   Stop_reason stop_reason = STOPPED_BY_ERROR; ///< why it stopped
-  int steps = 0;                              ///< accepted steps
-  int mode_switches = 0;                      ///< switches between second- and first-order mode
-  int cit_builds = 0;                         ///< CITs built in total
+  /// with `CONVERGED`: the last attempt of each mode found no step at all (every trial either
+  /// could not be built or did not lower the energy enough), instead of a step that lowered the
+  /// energy by less than `Optimization_settings::energy_decrease_threshold`. At an exact minimum
+  /// that is expected; elsewhere the run ended in a trap (the step size collapsed), not because
+  /// the energy stopped decreasing. Counted since the run (or its resumption) started.
+  bool stalled = false;
+  int steps = 0;         ///< accepted steps
+  int mode_switches = 0; ///< switches between second- and first-order mode
+  int cit_builds = 0;    ///< CITs built in total
   /// of `cit_builds`: the trials whose CIT could not be built (infeasible steps)
   int failed_cit_builds = 0;
   /// of `cit_builds`: trials whose CIT could not be built from their images but for which the

@@ -93,6 +93,7 @@ public:
       return false;
     };
     bool checkpoint_failed = false;
+    int rejected_in_a_row = 0; // attempts that found no step, since the last accepted one
     for(;;) {
       if(report.steps - last_checkpoint >= std::max(1, m_set.checkpoint_interval)) {
         last_checkpoint = report.steps;
@@ -112,6 +113,7 @@ public:
       m_partial_trials = 0;
       double step_size = 0;
       const bool accepted = step(first_order, wL, step_size);
+      rejected_in_a_row = accepted ? 0 : rejected_in_a_row + 1;
       report.cit_builds += m_builds;
       report.failed_cit_builds += m_failed_builds;
       report.incremental_cit_trials += m_incremental_trials;
@@ -141,6 +143,8 @@ public:
         if(switch_to_energy_flips(st, report))
           continue;
         report.stop_reason = Optimization_report::CONVERGED;
+        // this attempt and the previous mode's only one were both not successes
+        report.stalled = rejected_in_a_row >= 2;
         break;
       }
       first_order = !first_order;
