@@ -121,8 +121,7 @@ void run(const std::string& name,
   os.precision(10);
   os << "{\"case\": \"" << name << "\", \"faces_a\": " << num_faces(a)
      << ", \"faces_b\": " << num_faces(b) << ", \"steps\": " << rep.steps << ", \"status\": \""
-     << CIT::to_string(rep.stop_reason) << "\", \"stalled\": "
-     << (rep.stop_reason == CIT::Optimization_report::CONVERGED && rep.stalled ? "true" : "false")
+     << CIT::to_string(rep.stop_reason) << "\", \"stalled\": " << (rep.stalled ? "true" : "false")
      << ", \"energy_initial\": " << E0 << ", \"energy_final\": " << cit.energy()
      << ", \"step_seconds_median\": " << median(step_seconds)
      << ", \"cit_builds_per_step_median\": " << median(builds)

@@ -167,10 +167,9 @@ inline std::optional<Stop> optimize(Pair_run& run, Cit& cit, std::string& summar
   const std::string error = write_optimized_images(run, cit);
   if(!error.empty())
     return input_error(error);
-  const bool stalled = r.stop_reason == CIT::Optimization_report::CONVERGED && r.stalled;
   summary = " -> " + fixed(final_energy, 4) + " (" + std::to_string(r.steps) + " steps, " +
             optimization_status(r) +
-            (stalled ? " (stalled: no step found in either mode)" : std::string()) + ", " +
+            (r.stalled ? " (stalled: no step found in either mode)" : std::string()) + ", " +
             fixed(seconds, 2) + " s)";
   return std::nullopt;
 }

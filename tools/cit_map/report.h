@@ -203,7 +203,7 @@ inline Json optimization_to_json(const CIT::Optimization_report& r,
   o["converged"] = r.ok() && r.stop_reason == CIT::Optimization_report::CONVERGED;
   o["status"] = optimization_status(r);
   // converged because neither mode found any step (a trap), not by the energy threshold
-  o["stalled"] = r.ok() && r.stop_reason == CIT::Optimization_report::CONVERGED && r.stalled;
+  o["stalled"] = r.stalled;
   o["mode_switches"] = r.mode_switches;
   o["cit_builds"] = r.cit_builds;
   o["cit_builds_failed"] = r.failed_cit_builds;

@@ -136,7 +136,8 @@ struct Optimization_report : Outcome
   /// could not be built or did not lower the energy enough), instead of a step that lowered the
   /// energy by less than `Optimization_settings::energy_decrease_threshold`. At an exact minimum
   /// that is expected; elsewhere the run ended in a trap (the step size collapsed), not because
-  /// the energy stopped decreasing. Counted since the run (or its resumption) started.
+  /// the energy stopped decreasing. Counted since the run (or its resumption) started; always
+  /// `false` with any other stop reason.
   bool stalled = false;
   int steps = 0;         ///< accepted steps
   int mode_switches = 0; ///< switches between second- and first-order mode
