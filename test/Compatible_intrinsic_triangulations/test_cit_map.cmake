@@ -287,6 +287,8 @@ elseif(CASE STREQUAL "malformed_map")
   expect_match("${err}" "--initial-map expects tutte or low-distortion, got 'smooth'" "stderr")
   run(2 --demo --incremental-trials maybe)
   expect_match("${err}" "--incremental-trials expects on or off, got 'maybe'" "stderr")
+  run(2 --demo --other-metric-flips maybe)
+  expect_match("${err}" "--other-metric-flips expects on or off, got 'maybe'" "stderr")
 
 elseif(CASE STREQUAL "bad_meshes")
   # meshes that cannot give a CIT, each refused with a message that says what it is (exit 2)
@@ -470,11 +472,13 @@ elseif(CASE STREQUAL "landmarks")
   endif()
 
 elseif(CASE STREQUAL "landmarks_fallback")
-  # 381/385: no CIT builds from the images with the default conductivity updates; cit_map
-  # computes them again with fewer updates, builds the CIT and says so
+  # 381/385 with the construction of the paper (--other-metric-flips off): no CIT builds from the
+  # images with the default conductivity updates; cit_map computes them again with fewer
+  # updates, builds the CIT and says so (with the flips, the first images build)
   use_shrec(385.off)
   run(0 --mesh-a "${shrec}/381.off" --mesh-b "${shrec}/385.off" --landmarks-a "${shrec}/381.vts"
-      --landmarks-b "${shrec}/385.vts" --cones 0,11,7,9 --steps 0 --out "${dir}/out_fallback")
+      --landmarks-b "${shrec}/385.vts" --cones 0,11,7,9 --steps 0 --other-metric-flips off
+      --out "${dir}/out_fallback")
   expect_match("${out}" "fewer conductivity updates" "stdout")
   expect_status("${dir}/out_fallback/report.json" ok)
   if(NOT CMAKE_VERSION VERSION_LESS 3.19)

@@ -2,9 +2,11 @@
 #include "test_pairs.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <unordered_map>
 
 using namespace cit_test;
@@ -118,6 +120,60 @@ TEST_CASE("CITs of generated pairs", "[compatible]") {
     o.equal_vertex_counts = true;
     o.offset_parameters = false;
     build_demo_cit([](auto&... x) { return CIT::make_demo_pair_genus1(x...); }, o, true);
+  }
+}
+
+TEST_CASE("anisotropic maps build through flips toward the other model's Delaunay triangulation",
+          "[compatible]") {
+  // B is A's surface stretched `stretch` times along x and compressed as much along y: the two
+  // models' own Delaunay triangulations of the same points differ almost everywhere, which the
+  // paper's construction (and the patch repair) leaves incompatible
+  struct Case
+  {
+    int genus;
+    double stretch;
+  };
+  for(const Case c : {Case{1, 4}, Case{0, 6}}) {
+    INFO("genus " << c.genus << ", stretch " << c.stretch);
+    Pair p;
+    make_generated_pair(p, 3000, c.genus);
+    for(auto v : vertices(p.b)) {
+      const K::Point_3 q = p.b.point(v);
+      p.b.point(v) = K::Point_3(c.stretch * q.x(), q.y() / c.stretch, q.z());
+    }
+    CIT::Initialization_options paper;
+    paper.flip_toward_other_metric = false;
+    paper.patch_repair_rounds = 0;
+    Cit without(p.a, p.b);
+    REQUIRE(without.initialize(p.a_img, p.b_img, paper) == CIT::ERROR_INCOMPATIBLE_CONNECTIVITY);
+    CHECK(without.statistics().other_metric_flips == 0);
+    if(c.genus == 1) { // the patch repair does not resolve it either
+      paper.patch_repair_rounds = 4;
+      REQUIRE(without.initialize(p.a_img, p.b_img, paper) == CIT::ERROR_INCOMPATIBLE_CONNECTIVITY);
+    }
+
+    CIT::Initialization_options options;
+    options.patch_repair_rounds = 0; // the flips alone
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_img, p.b_img, options) == CIT::OK);
+    CHECK(cit.statistics().other_metric_flips > 0);
+    require_valid(cit.triangulation(0));
+    require_valid(cit.triangulation(1));
+    REQUIRE(cit.core().maps_consistent());
+    std::ostringstream os;
+    const bool valid = cit.is_valid(p.a_img, p.b_img, &os);
+    INFO(os.str());
+    REQUIRE(valid);
+    CHECK(cit.statistics().repaired_images == 0);
+    CHECK(std::isfinite(cit.energy()));
+    Mesh overlay;
+    check_overlay_tiling(cit, p.a, p.b, overlay);
+    // deterministic, and the same with two threads
+    options.threads = 2;
+    Cit again(p.a, p.b);
+    REQUIRE(again.initialize(p.a_img, p.b_img, options) == CIT::OK);
+    CHECK(again.energy() == cit.energy());
+    CHECK(again.statistics().other_metric_flips == cit.statistics().other_metric_flips);
   }
 }
 

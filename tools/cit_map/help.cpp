@@ -92,6 +92,11 @@ options:
   --incremental-trials on|off  when a line-search trial's CIT cannot be built from its images,
                       move the images inside the current CIT instead (on, the default), or
                       count the step infeasible as the reference does (off)
+  --other-metric-flips on|off  where FlipToCompatible leaves incompatible edges, flip them on
+                      each surface toward the Delaunay triangulation of the same vertices in
+                      the other surface's metric before the paper's repair stages (on, the
+                      default: it resolves anisotropic maps, which stretch a region along one
+                      direction and compress it across), or build as the paper does (off)
   --laplacian-weight W  initial weight of the Laplacian preconditioner (default 1 on the
                       surfaces scaled to area 1; the reference implementation uses 1e9, which
                       makes the first hundred steps nearly pure Laplacian smoothing)

@@ -226,6 +226,7 @@ inline std::string initialize_images_from_landmarks(Pair_run& run) {
   Cit probe(a, b);
   CIT::Initialization_options probe_options;
   probe_options.fix_anchors = true;
+  probe_options.flip_toward_other_metric = run.opt.other_metric_flips;
   const CIT::Landmark_initialization_result lr = CIT::initialize_from_landmarks(
       probe, a, b, la.indices, lb.indices, init_ab, init_ba, oo, probe_options);
   const CIT::Orbifold_initialization_result& r = lr.orbifold;

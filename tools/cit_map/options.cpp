@@ -167,6 +167,8 @@ bool parse_run_option(Argument_reader& r, Options& o, std::string& error) {
     }
   } else if(arg == "--incremental-trials") {
     error = r.two_way("on", "off", "on", o.incremental_trials);
+  } else if(arg == "--other-metric-flips") {
+    error = r.two_way("on", "off", "on", o.other_metric_flips);
   } else if(arg == "--threads") {
     error = r.value(v);
     if(error.empty() && (!parse_count(v, o.threads) || o.threads < 1))

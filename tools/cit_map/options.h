@@ -32,6 +32,7 @@ struct Options
   long checkpoint_every = 1;           // --checkpoint-every K
   double laplacian_weight = -1;        // --laplacian-weight W; negative: the library default
   bool incremental_trials = true;      // --incremental-trials on|off
+  bool other_metric_flips = true;      // --other-metric-flips on|off
   long threads = 0;                    // --threads N; 0: all hardware threads (at most 3 used)
   std::string resume;                  // --resume FILE
   std::array<std::string, 2> uv_atlas; // --uv-atlas-a/-b: "", cylindrical, spherical, per-face

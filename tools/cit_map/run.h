@@ -96,6 +96,7 @@ inline Build build_cit(Pair_run& run, Cit& cit, bool fix_anchors) {
   const Options& opt = run.opt;
   CIT::Initialization_options init;
   init.fix_anchors = fix_anchors;
+  init.flip_toward_other_metric = opt.other_metric_flips;
   if(opt.energy_flips == "always")
     init.energy_flip_margin = CIT::Optimization_settings().final_energy_flip_margin;
   // both models' insertions and Delaunay flips at once (the same CIT)

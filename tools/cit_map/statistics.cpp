@@ -24,8 +24,8 @@ void visit_statistics(const Stats& st, Visitor&& visit) {
   // A structured binding must have as many names as the struct has members: a field added to
   // Initialization_statistics stops this from compiling until it is visited below as well.
   [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15,
-                                c16, c17, c18, c19, c20, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10] =
-      st;
+                                c16, c17, c18, c19, c20, c21, t1, t2, t3, t4, t5, t6, t7, t8, t9,
+                                t10] = st;
 #define CIT_MAP_VISIT(stage, field) visit(stage, #field, st.field)
   CIT_MAP_VISIT("insert", insertions);
   CIT_MAP_VISIT("insert", separated_images);
@@ -40,6 +40,7 @@ void visit_statistics(const Stats& st, Visitor&& visit) {
   CIT_MAP_VISIT("flip_to_compatible", flat_polygon_flips);
   CIT_MAP_VISIT("flip_to_compatible", double_flips);
   CIT_MAP_VISIT("flip_to_compatible", ftc_rounds);
+  CIT_MAP_VISIT("flip_to_compatible", other_metric_flips);
   CIT_MAP_VISIT("flip_to_compatible", seconds_ftc);
   CIT_MAP_VISIT("explore", exploration_flips);
   CIT_MAP_VISIT("explore", seconds_explore);

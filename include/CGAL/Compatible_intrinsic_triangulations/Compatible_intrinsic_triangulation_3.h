@@ -67,6 +67,15 @@ struct Initialization_options
   /// untouched, and the CIT is built again; round k grows the patches by k rings of faces. 0: fail
   /// as the reference does. The optimizer's trial builds never repair.
   int patch_repair_rounds = 4;
+  /// when FlipToCompatible leaves incompatible edges, flip them on each model in turn toward the
+  /// Delaunay triangulation of the same vertices in the *other* model's metric (its chordal
+  /// distances), then run FlipToCompatible again, before the paper's repair stages. Where a map
+  /// stretches a region along one direction and compresses it across (an anisotropic map, as
+  /// between a long thin limb and a short thick one), the two models' own Delaunay triangulations
+  /// differ over that whole region, which the local subroutines of FlipToCompatible cannot
+  /// reconcile; for a map that is affine over the region, these flips reach one common
+  /// triangulation. Not in the paper; `false`: the construction of the paper
+  bool flip_toward_other_metric = true;
   /// an image that cannot be inserted as given, because it is, in double precision, the image of
   /// another vertex or a vertex already merged (as where an embedding collapsed a region), is
   /// moved toward the centroid of its input face, by \f$10^{-9}\f$ of the way and then 8 times

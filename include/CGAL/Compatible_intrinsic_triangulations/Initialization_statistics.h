@@ -28,7 +28,9 @@ struct Initialization_statistics
   long flat_polygon_flips = 0; ///< FlipToCompatible: FlipFlatPolygon flips
   long double_flips = 0;       ///< FlipToCompatible: DoubleFlipCompatible flips
   long ftc_rounds = 0;         ///< rounds of FlipToCompatible over all its calls
-  long exploration_flips = 0;  ///< pair flips tried by ExploreVariations
+  /// flips of incompatible edges toward the Delaunay triangulation in the other model's metric
+  long other_metric_flips = 0;
+  long exploration_flips = 0; ///< pair flips tried by ExploreVariations
   /// merges by pattern, in the order tried: paper patterns 1, 2, 3, hourglass (5), 4
   std::array<long, 5> merge_patterns{{0, 0, 0, 0, 0}};
   long relocations = 0;          ///< vertices moved by the convexification of concave patches

@@ -346,6 +346,19 @@ public:
   /// FlipToCompatible: runs the subroutines until none flips anything; returns the flips made
   int flip_to_compatible();
 
+  // ------------------------------------------------------------------ other-metric flips
+  /// whether incompatible edge e of `side` is locally Delaunay in the other model's chordal
+  /// metric (true as well when a triangle of its quadrilateral is degenerate there); `cache`
+  /// and `cached` hold the vertices' positions on the other model, filled on demand
+  bool is_delaunay_in_other_metric(int side,
+                                   int e,
+                                   std::vector<std::array<double, 3>>& cache,
+                                   std::vector<char>& cached) const;
+  /// Lawson's flips of the incompatible edges of `side` toward the Delaunay triangulation in
+  /// the other model's metric, flipping only where `side`'s own geometry allows; returns the
+  /// flips made (cit_metric_flips.h)
+  int flip_toward_other_metric(int side);
+
   /// flattened non-compatible polygon (a disk of non-compatible faces without interior vertex)
   struct Flat_polygon
   {
@@ -653,6 +666,7 @@ public:
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_insertion.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_merge.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_merge_patterns.h>
+#include <CGAL/Compatible_intrinsic_triangulations/internal/cit_metric_flips.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_patches.h>
 #include <CGAL/Compatible_intrinsic_triangulations/internal/cit_split_merged_vertices.h>
 

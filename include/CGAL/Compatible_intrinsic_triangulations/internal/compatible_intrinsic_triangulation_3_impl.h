@@ -82,6 +82,16 @@ Error_code Compatible_intrinsic_triangulation_3<TriangleMesh, Traits_>::build_fr
   c.stats.seconds_merge_nearby = c.seconds_since(t);
 
   c.flip_to_compatible();
+  // an anisotropic map: each model in turn flipped toward the other's Delaunay triangulation
+  // (cit_metric_flips.h), until two passes in a row flip nothing
+  if(options.flip_toward_other_metric)
+    for(int pass = 0, idle = 0; pass < 8 && idle < 2 && c.needs_repair(); ++pass) {
+      if(c.flip_toward_other_metric(pass % 2) > 0) {
+        c.flip_to_compatible();
+        idle = 0;
+      } else
+        ++idle;
+    }
   // the repair stages run while an edge or a face is not compatible (a reversed face with
   // compatible edges is repaired by the merge patterns)
   if(c.needs_repair())

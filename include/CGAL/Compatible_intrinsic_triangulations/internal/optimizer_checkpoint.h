@@ -46,7 +46,8 @@ auto Optimizer<Cit>::input_fingerprint() const -> Input_fingerprint {
                          {"straight_angle_tolerance", o.straight_angle_tolerance},
                          {"energy_flip_margin", o.energy_flip_margin},
                          {"patch_repair_rounds", double(o.patch_repair_rounds)},
-                         {"separate_coinciding_images", double(o.separate_coinciding_images)}};
+                         {"separate_coinciding_images", double(o.separate_coinciding_images)},
+                         {"flip_toward_other_metric", double(o.flip_toward_other_metric)}};
   }
   const Optimization_settings& z = m_set;
   f.settings = {{"energy_decrease_threshold", z.energy_decrease_threshold},
