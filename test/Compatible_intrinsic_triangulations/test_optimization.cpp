@@ -1141,6 +1141,40 @@ TEST_CASE("a run in which neither mode finds a step is reported as stalled", "[o
   CHECK(cit.energy() == E0);
 }
 
+TEST_CASE("a trial whose CIT builds with a higher energy also moves the images in place",
+          "[optimization]") {
+  // A trial's CIT rebuilt from scratch can have another connectivity than the current CIT (one
+  // reached by moves in place, or by energy flips), with an energy that does not approach the
+  // current one as the step shrinks. When the rebuilt energy is not below the current one, the
+  // images are moved inside the current CIT too, and the lower of the two is kept.
+  CIT::Optimization_settings s;
+  s.max_steps = 60;
+  for(int genus : {0, 1}) {
+    INFO("genus " << genus);
+    Pair p;
+    make_generated_pair(p, 1500, genus);
+    Cit cit(p.a, p.b);
+    REQUIRE(cit.initialize(p.a_img, p.b_img) == CIT::OK);
+    const double E0 = cit.energy();
+    s.incremental_trials = true;
+    const CIT::Optimization_report r = run_optimizer(cit, s, p);
+    CHECK(r.in_place_over_rebuilt_trials > 0);
+    CHECK(r.in_place_over_rebuilt_trials <= r.incremental_cit_trials);
+    CHECK(cit.energy() < E0);
+    // as the reference: rebuilt trials only
+    s.incremental_trials = false;
+    Cit reference(p.a, p.b);
+    REQUIRE(reference.initialize(p.a_img, p.b_img) == CIT::OK);
+    const CIT::Optimization_report q = run_optimizer(reference, s, p);
+    CHECK(q.in_place_over_rebuilt_trials == 0);
+    CHECK(q.incremental_cit_trials == 0);
+    WARN("genus " << genus << ": " << r.in_place_over_rebuilt_trials << " of "
+                  << r.incremental_cit_trials << " trials in place over a rebuilt CIT, energy "
+                  << E0 << " -> " << cit.energy() << " in " << r.steps
+                  << " steps (rebuilds only: " << reference.energy() << " in " << q.steps << ")");
+  }
+}
+
 TEST_CASE("two tessellations of a sphere: the energy goes toward 4", "[optimization]") {
   Pair p;
   CIT::make_icosphere(p.a, 2);

@@ -209,6 +209,7 @@ inline Json optimization_to_json(const CIT::Optimization_report& r,
   o["cit_builds_failed"] = r.failed_cit_builds;
   o["cit_trials_incremental"] = r.incremental_cit_trials;
   o["cit_trials_partial"] = r.partial_cit_trials;
+  o["cit_trials_in_place_over_rebuilt"] = r.in_place_over_rebuilt_trials;
   o["history_resets"] = r.history_resets;
   o["transport_failures"] = r.transport_failures;
   const bool energy_flips = r.energy_flips_from_step >= 0;

@@ -304,8 +304,11 @@ public:
   /// moves the vertex images inside the current CIT instead of building a new one (the
   /// incremental trials of the optimizer): every vertex whose image changed is relocated within
   /// its star on the other side, the connectivity kept, then corresponding edges are flipped
-  /// while that raises the smallest angle (and lowers the energy, as `initialize()` does with
-  /// `Initialization_options::energy_flip_margin`). Returns `OK`, or
+  /// while that raises the smallest angle, or, with `Initialization_options::energy_flip_margin`
+  /// (the connectivity phase), while that lowers the energy by more than the margin: there the
+  /// current connectivity was chosen for its energy, max-min-angle flips would undo that
+  /// choice, and the energy after a small move would not approach the current one. Returns
+  /// `OK`, or
   /// `ERROR_INFEASIBLE_OPERATION` if an image leaves the star of its vertex (or a merged
   /// vertex would move): the CIT is then no longer compatible. With `held` not null, the
   /// images that cannot reach their targets stay where they are instead (a partial move; their
@@ -327,6 +330,8 @@ public:
     }
     if(m_options.energy_flip_margin >= 0)
       m_core.flip_to_lower_energy(m_options.energy_flip_margin);
+    else
+      m_core.flip_to_maximize_min_angle();
     m_core.normalize_orientations();
     // the images the CIT now has: those held back kept their old ones
     m_built_from = images;

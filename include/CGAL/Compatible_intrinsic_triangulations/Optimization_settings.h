@@ -89,7 +89,12 @@ struct Optimization_settings
   /// connectivity kept, then max-min-angle flips; see the manual): the trial is feasible if
   /// every triangle stays positively oriented on both surfaces. Small steps are then always
   /// feasible, so that the line search does not die where the construction from scratch
-  /// fails for every step size. false: trials are built from scratch only (the reference)
+  /// fails for every step size. Also when a trial's CIT builds but its energy is not below the
+  /// current one, the images are moved inside the current CIT as well and the lower energy
+  /// kept: a rebuilt CIT can have another connectivity than the current one (reached by such
+  /// moves, or by energy flips in place), whose energy then need not approach the current
+  /// energy as the step shrinks, and no step, however small, would meet the sufficient
+  /// decrease. false: trials are built from scratch only (the reference)
   bool incremental_trials = true;
   /// the largest number of CITs built in one line search before it gives up
   int max_line_search_trials = 200;
@@ -144,12 +149,16 @@ struct Optimization_report : Outcome
   int cit_builds = 0;    ///< CITs built in total
   /// of `cit_builds`: the trials whose CIT could not be built (infeasible steps)
   int failed_cit_builds = 0;
-  /// of `cit_builds`: trials whose CIT could not be built from their images but for which the
-  /// images moved inside the current CIT (`Optimization_settings::incremental_trials`)
+  /// of `cit_builds`: trials whose images moved inside the current CIT
+  /// (`Optimization_settings::incremental_trials`), because no CIT could be built from them or
+  /// because the one built had a higher energy than both the current CIT and the moved one
   int incremental_cit_trials = 0;
   /// of `incremental_cit_trials`: trials in which some images could not reach their targets
   /// and stayed behind (partial steps, taken only while the step is shortened)
   int partial_cit_trials = 0;
+  /// of `incremental_cit_trials`: trials whose CIT did build, but with an energy not below the
+  /// current one and above that of the images moved inside the current CIT
+  int in_place_over_rebuilt_trials = 0;
   double seconds = 0;     ///< total time
   int history_resets = 0; ///< times the temporal-smoothing history was cleared
   /// frame transports (of the preconditioner along the input edges' images, or of the history

@@ -530,8 +530,8 @@ public:
   /// moves the images of the input vertices inside the current compatible triangulation
   /// instead of building a new one: every inserted vertex whose image in `images` differs from
   /// its location is relocated within its star (the connectivity is kept, every triangle of
-  /// the star must stay positively oriented), then corresponding edges are flipped while that
-  /// raises the smallest angle. Vertices that cannot move yet (their image outside the star
+  /// the star must stay positively oriented; the caller flips afterwards). Vertices that cannot
+  /// move yet (their image outside the star
   /// while a neighbour still has to move) are retried after the others. Returns false if a
   /// merged vertex would move or an image stays outside its vertex's star; the object is then
   /// partly moved and must be discarded. With `held` not null, the vertices that cannot reach

@@ -73,7 +73,6 @@ bool Cit_core<Layout>::relocate_images(const std::array<std::vector<Surface_poin
     }
     pending.swap(later);
   }
-  flip_to_maximize_min_angle();
   return true;
 }
 

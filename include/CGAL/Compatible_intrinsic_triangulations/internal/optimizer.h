@@ -111,6 +111,7 @@ public:
       m_failed_builds = 0;
       m_incremental_trials = 0;
       m_partial_trials = 0;
+      m_in_place_over_rebuilt = 0;
       double step_size = 0;
       const bool accepted = step(first_order, wL, step_size);
       rejected_in_a_row = accepted ? 0 : rejected_in_a_row + 1;
@@ -118,6 +119,7 @@ public:
       report.failed_cit_builds += m_failed_builds;
       report.incremental_cit_trials += m_incremental_trials;
       report.partial_cit_trials += m_partial_trials;
+      report.in_place_over_rebuilt_trials += m_in_place_over_rebuilt;
       if(accepted) {
         ++report.steps;
         Optimization_step r;
@@ -211,7 +213,7 @@ private:
 
   // ---------------------------------------------------------------- state and checkpoints
 
-  static constexpr int checkpoint_version = 8;
+  static constexpr int checkpoint_version = 9;
 
   typedef std::vector<std::pair<std::string, double>> Named_values;
 
@@ -409,15 +411,21 @@ private:
   struct Search
   {
     std::unique_ptr<Cit> trial, kept;
+    // the images moved inside the current CIT beside a rebuild that did not lower the energy
+    // (see trial), allocated on first use
+    std::unique_ptr<Cit> moved_in_place;
+    double E0 = std::numeric_limits<double>::infinity(); // the energy of the current CIT
     // the growth's lowest-energy trial that met the Armijo condition, before the largest
     // feasible step (see line_search)
     std::unique_ptr<Cit> best;
     double best_s = 0, best_E = std::numeric_limits<double>::infinity();
     double smax = 0;
     int builds = 0;
-    int failed_builds = 0; // of builds: no CIT
-    int incremental = 0;   // of builds: not built, but the images moved in the current CIT
-    int partial = 0;       // of incremental: some images held back
+    int failed_builds = 0;         // of builds: no CIT
+    int in_place_over_rebuilt = 0; // of incremental: a CIT was built too, with a higher energy
+    int incremental = 0; // of builds: the images moved in the current CIT instead (not built, or
+                         // built with a higher energy)
+    int partial = 0;     // of incremental: some images held back
     double s = 0, E = std::numeric_limits<double>::infinity(); // result
     Eigen::VectorXd d;
     double slope = 0;
@@ -432,7 +440,9 @@ private:
   // builds the CIT of x + s d into w.trial; returns its energy (infinity if infeasible). If
   // no CIT builds from those images, they move inside the current CIT instead
   // (incremental_trials); with `allow_partial`, images that cannot reach their targets there
-  // stay behind (a partial step, still feasible, and `*partial` is set)
+  // stay behind (a partial step, still feasible, and `*partial` is set). If the rebuilt CIT's
+  // energy is not below w.E0, the images moved inside the current CIT are tried as well, and
+  // the lower of the two energies is kept
   double trial(Search& w,
                const Images& x,
                double s,
@@ -635,9 +645,10 @@ private:
   std::vector<std::unique_ptr<Cit>> m_spare_cits; // for the trials of the next step
   double m_smax = -1;
   int m_builds = 0;
-  int m_failed_builds = 0;      // of m_builds: trials whose CIT could not be built
-  int m_incremental_trials = 0; // of m_builds: images moved in the current CIT instead
-  int m_partial_trials = 0;     // of those: some images held back
+  int m_failed_builds = 0;         // of m_builds: trials whose CIT could not be built
+  int m_incremental_trials = 0;    // of m_builds: images moved in the current CIT instead
+  int m_partial_trials = 0;        // of those: some images held back
+  int m_in_place_over_rebuilt = 0; // of those: a CIT was built too, with a higher energy
   int m_transport_failures = 0;
   Input_fingerprint m_inputs; // of the run, written in the checkpoints
   int m_history_resets = 0;

@@ -121,7 +121,8 @@ bool Optimizer<Cit>::save_checkpoint(const std::string& file,
     os << ' ' << int(st.first_order) << ' ' << st.successes << ' ' << st.successes_before << ' '
        << report.mode_switches << ' ' << report.cit_builds << ' ' << m_history_resets << ' '
        << m_transport_failures << ' ' << report.failed_cit_builds << ' '
-       << report.incremental_cit_trials << ' ' << report.partial_cit_trials << '\n';
+       << report.incremental_cit_trials << ' ' << report.partial_cit_trials << ' '
+       << report.in_place_over_rebuilt_trials << '\n';
     // the fill-reducing ordering of the factorizations (with the flops it gave), so that the
     // resumed run factorizes alike
     const std::vector<int>& ordering = m_cholesky.ordering();
@@ -333,13 +334,14 @@ bool Optimizer<Cit>::load_checkpoint(const std::string& file,
      !read_hex(is, m_smax) ||
      !(is >> first_order >> st.successes >> st.successes_before >> report.mode_switches >>
        report.cit_builds >> m_history_resets >> m_transport_failures >> report.failed_cit_builds >>
-       report.incremental_cit_trials >> report.partial_cit_trials))
+       report.incremental_cit_trials >> report.partial_cit_trials >>
+       report.in_place_over_rebuilt_trials))
     return bad("bad state line");
   if(report.steps < 0 || !(std::isfinite(st.wL) && st.wL > 0) || !std::isfinite(m_smax) ||
      st.successes < 0 || st.successes_before < 0 || report.mode_switches < 0 ||
      report.cit_builds < 0 || m_history_resets < 0 || m_transport_failures < 0 ||
      report.failed_cit_builds < 0 || report.incremental_cit_trials < 0 ||
-     report.partial_cit_trials < 0)
+     report.partial_cit_trials < 0 || report.in_place_over_rebuilt_trials < 0)
     return bad("bad state line (a count or weight out of range)");
   st.first_order = first_order != 0;
   std::vector<int> ordering;

@@ -214,6 +214,7 @@ void Optimizer<Cit>::run_line_searches(Step_work& s) {
       return;
     const double m = max_tangent_length(w.d);
     w.smax = m > 0 ? m_smax / m : 1;
+    w.E0 = s.E0;
     line_search(w, s.x, s.E0);
   };
   // the other Laplacian weights at the step of the current one: their directions differ
@@ -225,6 +226,7 @@ void Optimizer<Cit>::run_line_searches(Step_work& s) {
       return;
     const double m = max_tangent_length(w.d);
     const double s_ref = reference.s;
+    w.E0 = s.E0;
     const double E = trial(w, s.x, s_ref);
     if(armijo(w, s.E0, s_ref, E)) {
       keep(w);
@@ -290,6 +292,7 @@ bool Optimizer<Cit>::accept_best_search(Step_work& s, double& wL, double& step_s
     m_failed_builds += s.searches[q].failed_builds;
     m_incremental_trials += s.searches[q].incremental;
     m_partial_trials += s.searches[q].partial;
+    m_in_place_over_rebuilt += s.searches[q].in_place_over_rebuilt;
     if(s.searches[q].ok && (best < 0 || s.searches[q].E < s.searches[best].E))
       best = int(q);
   }

@@ -159,8 +159,34 @@ double Optimizer<Cit>::trial(
   Initialization_options options = m_cit.initialization_options();
   options.threads = slot.has_second() ? 2 : 1;
   options.patch_repair_rounds = 0; // a trial's images are the line search's, not to repair
-  if(w.trial->initialize_from_points(y, options) == OK)
-    return w.trial->energy();
+  if(w.trial->initialize_from_points(y, options) == OK) {
+    const double E = w.trial->energy();
+    if(!m_set.incremental_trials || E < w.E0)
+      return E;
+    // The rebuild does not lower the energy. Its connectivity can differ from the current
+    // CIT's (one reached by incremental trials or by energy flips in place), so that its energy
+    // need not tend to w.E0 as s tends to 0, and no step would then be accepted however small:
+    // the images moved inside the current CIT, whose energy does, are tried too.
+    if(!w.moved_in_place)
+      w.moved_in_place = std::make_unique<Cit>(m_cit);
+    else
+      *w.moved_in_place = m_cit;
+    int held = 0;
+    if(w.moved_in_place->relocate_images_from_points(moved, &held) == OK &&
+       (held == 0 || allow_partial) && w.moved_in_place->energy() < E)
+    {
+      std::swap(w.trial, w.moved_in_place);
+      ++w.incremental;
+      ++w.in_place_over_rebuilt;
+      if(held > 0) {
+        ++w.partial;
+        if(partial)
+          *partial = true;
+      }
+      return w.trial->energy();
+    }
+    return E;
+  }
   if(m_set.incremental_trials) {
     // the images moved inside the current CIT, its connectivity kept. They are not snapped
     // onto input edges: the snap makes images written and read back build the same CIT,
